@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.25)
+project(nappe VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(NAPPE_NATIVE "optimise for this machine's CPU (-march=native)" ON)
+option(NAPPE_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(GSL REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark QUIET)
+
+# Reports run with Debian's Python (the python3 on PATH may not see Debian's packages).
+set(NAPPE_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python 3 with matplotlib, numpy, reportlab and vtk")
+
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE NAPPE_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT NAPPE_GIT_COMMIT)
+  set(NAPPE_GIT_COMMIT "unknown")
+endif()
+configure_file(solver/version.hpp.in ${CMAKE_BINARY_DIR}/generated/version.hpp @ONLY)
+
+add_library(nappe_warnings INTERFACE)
+target_compile_options(nappe_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(NAPPE_NATIVE AND NOT NAPPE_SANITIZE)
+  target_compile_options(nappe_warnings INTERFACE -march=native)
+endif()
+if(NAPPE_SANITIZE)
+  target_compile_options(nappe_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -O1 -g)
+  target_link_options(nappe_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+add_subdirectory(solver)
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(verification)
+add_subdirectory(validation)
+add_subdirectory(reports)

@@ -1,0 +1,1 @@
+# cases register their ctest entries here

@@ -1,0 +1,138 @@
+// The `nappe` command line: thin; parses, resolves the case, dispatches.
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "geometry/scene.hpp"
+#include "io/case_file.hpp"
+#include "run/simulation.hpp"
+#include "version.hpp"
+
+namespace fs = std::filesystem;
+using namespace nappe;
+
+namespace {
+
+std::vector<fs::path> case_roots() {
+  std::vector<fs::path> roots;
+  if (const char* env = std::getenv("NAPPE_CASES")) roots.emplace_back(env);
+  roots.emplace_back(fs::path(NAPPE_SOURCE_DIR) / "verification");
+  roots.emplace_back(fs::path(NAPPE_SOURCE_DIR) / "validation");
+  return roots;
+}
+
+// A path to a case file or folder, or the name of a bundled case.
+std::string resolve_case(const std::string& arg) {
+  fs::path p(arg);
+  if (fs::is_directory(p) && fs::exists(p / "case.toml")) return (p / "case.toml").string();
+  if (fs::exists(p)) return p.string();
+  for (const auto& root : case_roots())
+    if (fs::exists(root / arg / "case.toml")) return (root / arg / "case.toml").string();
+  return arg;  // load_case reports that it cannot be opened
+}
+
+struct Bundled { std::string name, path, description; };
+std::vector<Bundled> bundled_cases() {
+  std::vector<Bundled> out;
+  for (const auto& root : case_roots()) {
+    if (!fs::is_directory(root)) continue;
+    std::vector<fs::path> dirs;
+    for (const auto& e : fs::directory_iterator(root))
+      if (fs::exists(e.path() / "case.toml")) dirs.push_back(e.path());
+    std::sort(dirs.begin(), dirs.end());
+    for (const auto& d : dirs) {
+      std::string desc;
+      try { desc = load_case((d / "case.toml").string()).description; } catch (const std::exception& e) { desc = std::string("(invalid: ") + e.what() + ")"; }
+      out.push_back({d.filename().string(), (d / "case.toml").string(), desc});
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"nappe: a 2D WCSPH solver for free-surface hydraulics with its verification & validation harness"};
+  app.set_version_flag("--version", std::string("nappe ") + kVersion + " (" + kGitCommit + ")");
+  app.require_subcommand(1);
+
+  std::string case_arg, out_dir;
+  double dx = 0, t_end = 0, checkpoint_every = 0;
+  std::vector<std::string> sets;
+  int threads = 0;
+  bool quiet = false, strict = false, resume = false;
+
+  auto* run = app.add_subcommand("run", "run a case: writes summary.json, probes.csv and VTK snapshots into --out");
+  run->add_option("case", case_arg, "case file, case folder or bundled case name")->required();
+  run->add_option("--dx", dx, "particle spacing Delta (m), overrides discretisation.dx")->check(CLI::PositiveNumber);
+  run->add_option("--t-end", t_end, "end time (s), overrides time.t_end")->check(CLI::PositiveNumber);
+  run->add_option("--out", out_dir, "run folder (default runs/<case>)");
+  run->add_option("--set", sets, "override a key: --set scheme.wall=dummy (repeatable)");
+  run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
+  run->add_option("--checkpoint-every", checkpoint_every, "simulated seconds between restart files")->check(CLI::NonNegativeNumber);
+  run->add_flag("--resume", resume, "continue the run in --out from its restart file");
+  run->add_flag("--quiet", quiet, "no progress line");
+  run->add_flag("--strict", strict, "exit with code 3 when a check fails");
+
+  auto* check = app.add_subcommand("check", "validate a case and print the resolved configuration");
+  check->add_option("case", case_arg, "case file, case folder or bundled case name")->required();
+  check->add_option("--dx", dx, "particle spacing (m)")->check(CLI::PositiveNumber);
+  check->add_option("--set", sets, "override a key (repeatable)");
+
+  auto* list = app.add_subcommand("list", "list the bundled cases, one line each");
+  auto* keys = app.add_subcommand("keys", "list every case-file key with its unit, default and meaning");
+
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (list->parsed()) {
+      for (const auto& b : bundled_cases()) std::printf("%-22s %s\n", b.name.c_str(), b.description.c_str());
+      return kOk;
+    }
+    if (keys->parsed()) {
+      for (const auto& k : key_docs())
+        std::printf("%-34s %-7s %-7s default %-16s allowed %-28s %s\n", k.key.c_str(), k.type.c_str(), k.unit.c_str(),
+                    k.default_value.c_str(), k.allowed.c_str(), k.doc.c_str());
+      return kOk;
+    }
+    std::vector<std::string> overrides = sets;
+    if (dx > 0) overrides.push_back(fmt::format("discretisation.dx={:.17g}", dx));
+    if (t_end > 0) overrides.push_back(fmt::format("time.t_end={:.17g}", t_end));
+    const std::string path = resolve_case(case_arg);
+    Case c = load_case(path, overrides);
+    // Refuse absurd sizes before anything is allocated: about 400 bytes per particle.
+    const double n_est = estimate_particle_count(c);
+    const double mem_bytes = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+    if (n_est * 400.0 > 0.8 * mem_bytes)
+      throw CaseError(fmt::format("{}: key 'discretisation.dx': dx = {} m needs about {:.3g} particles ({:.3g} GiB); "
+                                  "this machine has {:.3g} GiB: use a larger dx",
+                                  path, c.dx, n_est, n_est * 400.0 / (1 << 30), mem_bytes / (1 << 30)));
+    if (check->parsed()) {
+      TaitEOS eos{c.rho0, c.effective_c0(), c.gamma};
+      Scene s = build_scene(c, eos);
+      std::cout << resolved_toml(c);
+      std::printf("# %zu fluid and %zu wall particles (%d dummy layers), h = %g m, c0 = %g m/s\n",
+                  s.particles.count(Kind::fluid), s.particles.size() - s.particles.count(Kind::fluid), s.dummy_layers,
+                  c.h(), c.effective_c0());
+      return kOk;
+    }
+    RunOptions opt;
+    opt.out_dir = out_dir.empty() ? "runs/" + c.name : out_dir;
+    opt.threads = threads;
+    opt.progress = !quiet;
+    opt.strict = strict;
+    opt.checkpoint_every = checkpoint_every;
+    opt.resume = resume;
+    return run_case(c, opt);
+  } catch (const CaseError& e) {
+    std::fprintf(stderr, "nappe: error: %s\n", e.what());
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "nappe: internal error: %s\n", e.what());
+    return kInternalError;
+  }
+}

@@ -1,0 +1,271 @@
+#include "geometry/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+#include <fmt/format.h>
+
+#include "io/case_file.hpp"
+#include "walls/dynamic_crespo2007.hpp"
+
+namespace nappe {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// A hash of points by cell, for nearest-point queries during scene building.
+class PointHash {
+ public:
+  explicit PointHash(double cell) : cell_(cell) {}
+  void insert(double x, double y, std::size_t idx) { map_[key(ix(x), ix(y))].push_back(idx); }
+  // Index of the nearest inserted point within radius, or npos.
+  template <class Xs, class Ys>
+  std::size_t nearest(double x, double y, double radius, const Xs& xs, const Ys& ys) const {
+    const long r = static_cast<long>(std::ceil(radius / cell_));
+    const long cx = ix(x), cy = ix(y);
+    std::size_t best = npos;
+    double best_d2 = radius * radius;
+    for (long a = cx - r; a <= cx + r; ++a)
+      for (long b = cy - r; b <= cy + r; ++b) {
+        auto it = map_.find(key(a, b));
+        if (it == map_.end()) continue;
+        for (std::size_t j : it->second) {
+          const double d2 = (xs[j] - x) * (xs[j] - x) + (ys[j] - y) * (ys[j] - y);
+          if (d2 <= best_d2) { best_d2 = d2; best = j; }
+        }
+      }
+    return best;
+  }
+  static constexpr std::size_t npos = static_cast<std::size_t>(-1);
+
+ private:
+  long ix(double v) const { return static_cast<long>(std::floor(v / cell_)); }
+  static long long key(long a, long b) { return (static_cast<long long>(a) << 32) ^ (b & 0xffffffffLL); }
+  double cell_;
+  std::unordered_map<long long, std::vector<std::size_t>> map_;
+};
+
+struct WallPoint {
+  double x, y, nx, ny;
+};
+
+// The interface layer: points on every exposed solid edge at spacing len / round(len / dx);
+// a vertex takes the mean normal of its two edges. Edges shared by two solids are not exposed.
+std::vector<WallPoint> interface_layer(const Scene& s, double dx) {
+  std::vector<WallPoint> pts;
+  std::vector<double> xs, ys;
+  PointHash hash(dx);
+  for (const auto& poly : s.solids) {
+    const std::size_t nv = poly.v.size();
+    for (std::size_t e = 0; e < nv; ++e) {
+      const Vec2 a = poly.v[e], b = poly.v[(e + 1) % nv], prev = poly.v[(e + nv - 1) % nv];
+      const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+      if (len <= 0) continue;
+      const double tx = (b[0] - a[0]) / len, ty = (b[1] - a[1]) / len;
+      const double enx = ty, eny = -tx;  // outward for counter-clockwise polygons
+      const double plen = std::hypot(a[0] - prev[0], a[1] - prev[1]);
+      double vnx = enx, vny = eny;
+      if (plen > 0) {
+        vnx += (a[1] - prev[1]) / plen;
+        vny += -(a[0] - prev[0]) / plen;
+        const double nn = std::hypot(vnx, vny);
+        if (nn > 1e-12) { vnx /= nn; vny /= nn; } else { vnx = enx; vny = eny; }
+      }
+      const int n = std::max(1, static_cast<int>(std::lround(len / dx)));
+      for (int k = 0; k < n; ++k) {
+        const double t = len * k / n;
+        const double px = a[0] + t * tx, py = a[1] + t * ty;
+        const double nx = k == 0 ? vnx : enx, ny = k == 0 ? vny : eny;
+        // Exposed? A point just outside this edge must not be inside another solid.
+        if (s.inside_solid(px + 0.25 * dx * enx, py + 0.25 * dx * eny, 0.1 * dx)) continue;
+        const std::size_t j = hash.nearest(px, py, 0.5 * dx, xs, ys);
+        if (j != PointHash::npos) {  // a vertex shared by two solids: one point, mean normal
+          double mx = pts[j].nx + nx, my = pts[j].ny + ny;
+          const double nn = std::hypot(mx, my);
+          if (nn > 1e-12) { pts[j].nx = mx / nn; pts[j].ny = my / nn; }
+          continue;
+        }
+        hash.insert(px, py, pts.size());
+        pts.push_back({px, py, nx, ny});
+        xs.push_back(px);
+        ys.push_back(py);
+      }
+    }
+  }
+  return pts;
+}
+
+double eta_for_wall(const Case& c, const Scene& s, double x, double y) {
+  // Free surface above a wall particle: the highest water region whose span covers x.
+  double eta = -kInf;
+  for (std::size_t r = 0; r < c.water.size(); ++r) {
+    double x0, y0, x1, y1;
+    c.water[r].shape.bounds(x0, y0, x1, y1);
+    if (x >= x0 - s.support && x <= x1 + s.support && y <= s.water_eta[r]) eta = std::max(eta, s.water_eta[r]);
+  }
+  return eta;
+}
+
+}  // namespace
+
+bool Scene::inside_solid(double x, double y, double margin) const {
+  for (const auto& p : solids) {
+    double x0, y0, x1, y1;
+    p.bounds(x0, y0, x1, y1);
+    if (x <= x0 || x >= x1 || y <= y0 || y >= y1) continue;
+    if (p.contains(x, y) && p.distance_to_boundary(x, y) > margin) return true;
+  }
+  return false;
+}
+
+double Scene::distance_to_solid(double x, double y) const {
+  double d = kInf;
+  for (const auto& p : solids) d = std::min(d, p.contains(x, y) ? 0.0 : p.distance_to_boundary(x, y));
+  return d;
+}
+
+double estimate_particle_count(const Case& c) {
+  double area = 0, perimeter = 0;
+  for (const auto& w : c.water) area += std::abs(w.shape.signed_area());
+  for (const auto& s : c.solids)
+    for (std::size_t i = 0; i < s.shape.v.size(); ++i) {
+      const auto& a = s.shape.v[i];
+      const auto& b = s.shape.v[(i + 1) % s.shape.v.size()];
+      perimeter += std::hypot(b[0] - a[0], b[1] - a[1]);
+    }
+  const double layers = 1.0 + std::ceil(kernel_support_factor(c.kernel) * c.h() / c.dx);
+  return area / (c.dx * c.dx) + perimeter / c.dx * layers;
+}
+
+Scene build_scene(const Case& c, const TaitEOS& eos) {
+  Scene s;
+  s.dx = c.dx;
+  s.h = c.h();
+  s.support = kernel_support_factor(c.kernel) * s.h;
+  for (const auto& sol : c.solids) s.solids.push_back(sol.shape);
+  const double dx = c.dx, ox = c.lattice_origin[0], oy = c.lattice_origin[1];
+  const auto fail = [&](const std::string& key, const std::string& what) {
+    throw CaseError(fmt::format("{}: {}: {}", c.source_path, key, what));
+  };
+
+  // Domain: given, or the bounding box of everything plus 10 % and a kernel support.
+  if (c.domain_auto) {
+    double X0 = kInf, Y0 = kInf, X1 = -kInf, Y1 = -kInf;
+    auto grow = [&](const Polygon& p) {
+      double x0, y0, x1, y1;
+      p.bounds(x0, y0, x1, y1);
+      X0 = std::min(X0, x0); Y0 = std::min(Y0, y0); X1 = std::max(X1, x1); Y1 = std::max(Y1, y1);
+    };
+    for (const auto& p : s.solids) grow(p);
+    for (const auto& w : c.water) grow(w.shape);
+    const double px = 0.1 * (X1 - X0) + s.support, py = 0.1 * (Y1 - Y0) + s.support;
+    s.domain = {X0 - px, Y0 - py, X1 + px, Y1 + py};
+  } else {
+    s.domain = c.domain;
+  }
+
+  // Fluid: lattice points inside each water region, at least dx from every solid surface.
+  Particles& ps = s.particles;
+  std::vector<std::uint8_t> taken;
+  std::unordered_map<long long, char> used;
+  for (std::size_t r = 0; r < c.water.size(); ++r) {
+    const WaterRegion& w = c.water[r];
+    const std::string key = fmt::format("water[{}] '{}'", r, w.name);
+    double x0, y0, x1, y1;
+    w.shape.bounds(x0, y0, x1, y1);
+    if (x0 < s.domain[0] || y0 < s.domain[1] || x1 > s.domain[2] || y1 > s.domain[3])
+      fail(key, fmt::format("lies outside the domain box [{}, {}, {}, {}]", s.domain[0], s.domain[1], s.domain[2], s.domain[3]));
+    const long i0 = static_cast<long>(std::ceil((x0 - ox) / dx - 1e-9)), i1 = static_cast<long>(std::floor((x1 - ox) / dx + 1e-9));
+    const long j0 = static_cast<long>(std::ceil((y0 - oy) / dx - 1e-9)), j1 = static_cast<long>(std::floor((y1 - oy) / dx + 1e-9));
+    std::vector<std::array<double, 2>> pts;
+    double overlap = 0;
+    for (long j = j0; j <= j1; ++j)
+      for (long i = i0; i <= i1; ++i) {
+        const double x = ox + i * dx, y = oy + j * dx;
+        const bool in = w.is_circle ? std::hypot(x - w.cx, y - w.cy) <= w.radius * (1 + 1e-12)
+                                    : (w.shape.contains(x, y) || w.shape.distance_to_boundary(x, y) < 1e-9 * dx);
+        if (!in) continue;
+        if (s.inside_solid(x, y, 0.5 * dx)) { overlap += dx * dx; continue; }
+        if (s.distance_to_solid(x, y) < dx * (1 - 1e-6)) continue;
+        const long long k = (static_cast<long long>(i) << 32) ^ (j & 0xffffffffLL);
+        if (used.count(k)) continue;
+        used[k] = 1;
+        pts.push_back({x, y});
+      }
+    if (overlap > 0.01 * std::abs(w.shape.signed_area()) + 2 * dx * dx)
+      fail(key, fmt::format("overlaps a solid over about {:.4g} m^2; water regions must lie outside solids", overlap));
+    if (pts.empty())
+      fail(key, fmt::format("holds no particle at dx = {} m (it must be wider than 2 dx and at least dx from solids)", dx));
+    double eta = -kInf;
+    for (const auto& p : pts) eta = std::max(eta, p[1]);
+    eta += 0.5 * dx;  // each lattice particle stands for a cell of height dx (SPEC section 8)
+    s.water_eta.push_back(eta);
+    const double A = -w.velocity_gradient[0];
+    for (const auto& p : pts) {
+      double pr = 0;
+      switch (w.initial_pressure) {
+        case InitialPressure::hydrostatic: pr = c.rho0 * c.gravity * (eta - p[1]); break;
+        case InitialPressure::strain_disc: {
+          const double r2 = (p[0] - w.cx) * (p[0] - w.cx) + (p[1] - w.cy) * (p[1] - w.cy);
+          pr = 0.5 * c.rho0 * A * A * (w.radius * w.radius - r2);
+          break;
+        }
+        case InitialPressure::zero: break;
+      }
+      const double rho = eos.tait_density(pr);
+      const auto& G = w.velocity_gradient;
+      ps.add(Kind::fluid, p[0], p[1], w.velocity[0] + G[0] * p[0] + G[1] * p[1],
+             w.velocity[1] + G[2] * p[0] + G[3] * p[1], rho, rho * dx * dx);
+    }
+  }
+
+  // Walls: the interface layer, then dummy layers on the lattice as deep as the kernel reaches
+  // from a fluid particle dx off the surface (Lennard-Jones walls have the interface layer only).
+  if (!s.solids.empty()) {
+    const auto iface = interface_layer(s, dx);
+    std::vector<double> ix, iy;
+    PointHash hash(dx);
+    for (std::size_t k = 0; k < iface.size(); ++k) {
+      ix.push_back(iface[k].x);
+      iy.push_back(iface[k].y);
+      hash.insert(iface[k].x, iface[k].y, k);
+    }
+    auto wall_rho = [&](double x, double y) {
+      if (c.wall != WallKind::dynamic) return c.rho0;
+      return dynamic_wall_initial_density(eos, c.rho0, c.gravity, eta_for_wall(c, s, x, y), y);
+    };
+    for (const auto& q : iface) {
+      const double rho = wall_rho(q.x, q.y);
+      ps.add(Kind::wall_interface, q.x, q.y, 0, 0, rho, c.rho0 * dx * dx, q.nx, q.ny);
+    }
+    s.dummy_layers = c.wall == WallKind::lennard_jones ? 0 : static_cast<int>(std::ceil((s.support - dx) / dx - 1e-9));
+    if (s.dummy_layers > 0) {
+      const double depth = (s.dummy_layers + 0.5) * dx;
+      for (const auto& poly : s.solids) {
+        double x0, y0, x1, y1;
+        poly.bounds(x0, y0, x1, y1);
+        const long i0 = static_cast<long>(std::floor((x0 - ox) / dx)), i1 = static_cast<long>(std::ceil((x1 - ox) / dx));
+        const long j0 = static_cast<long>(std::floor((y0 - oy) / dx)), j1 = static_cast<long>(std::ceil((y1 - oy) / dx));
+        for (long j = j0; j <= j1; ++j)
+          for (long i = i0; i <= i1; ++i) {
+            const double x = ox + i * dx, y = oy + j * dx;
+            if (!poly.contains(x, y)) continue;
+            const long long k = (static_cast<long long>(i) << 32) ^ (j & 0xffffffffLL);
+            if (used.count(k)) continue;  // two solids overlap here: one particle
+            const std::size_t near = hash.nearest(x, y, depth, ix, iy);
+            if (near == PointHash::npos) continue;  // deeper than the kernel reaches
+            const double d = std::hypot(ix[near] - x, iy[near] - y);
+            if (d < 0.5 * dx * (1 - 1e-9)) continue;  // the interface layer stands here
+            used[k] = 1;
+            ps.add(Kind::wall_dummy, x, y, 0, 0, wall_rho(x, y), c.rho0 * dx * dx, iface[near].nx, iface[near].ny);
+          }
+      }
+    }
+  }
+  return s;
+}
+
+}  // namespace nappe

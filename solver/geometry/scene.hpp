@@ -1,0 +1,38 @@
+#pragma once
+// From a case's polygons to particles: the wall layers (interface layer on the surface,
+// dummy layers behind it on the particle lattice) and the fluid lattice, at rest in
+// hydrostatic equilibrium (SPEC sections 3-4).
+#include <array>
+#include <string>
+#include <vector>
+
+#include "io/case.hpp"
+#include "particles/particles.hpp"
+#include "physics/tait_eos.hpp"
+
+namespace nappe {
+
+struct Scene {
+  Particles particles;
+  std::vector<Polygon> solids;
+  std::vector<double> water_eta;            // effective free surface of each water region
+  std::array<double, 4> domain{};           // xmin ymin xmax ymax
+  double dx = 0, h = 0, support = 0;
+  int dummy_layers = 0;
+
+  // Whether (x, y) lies inside a solid (strictly, by more than `margin`).
+  bool inside_solid(double x, double y, double margin = 0.0) const;
+  // Distance from (x, y) to the nearest solid surface (infinity without solids).
+  double distance_to_solid(double x, double y) const;
+  bool in_domain(double x, double y) const {
+    return x >= domain[0] && x <= domain[2] && y >= domain[1] && y <= domain[3];
+  }
+};
+
+// Estimated particle count, computed from areas and perimeters before anything is allocated.
+double estimate_particle_count(const Case& c);
+
+// Throws CaseError (naming the case file and the region) when the geometry cannot be built.
+Scene build_scene(const Case& c, const TaitEOS& eos);
+
+}  // namespace nappe

@@ -1,0 +1,35 @@
+#pragma once
+// Time integrators for dU/dt = L(U), U = (x, y, u, v, rho) of every particle (walls have zero
+// rates except the density of dynamic walls). Each keeps the state at the start of its last
+// step, so that a step that blew up can be undone and the last good state written.
+#include <functional>
+#include <memory>
+
+#include "particles/particles.hpp"
+#include "physics/rates.hpp"
+#include "scheme.hpp"
+
+namespace nappe {
+
+using RateFn = std::function<void(Particles&, Rates&)>;
+
+struct StateCopy {
+  std::vector<double> x, y, u, v, rho;
+  void save(const Particles& ps) { x = ps.x; y = ps.y; u = ps.u; v = ps.v; rho = ps.rho; }
+  void restore(Particles& ps) const { ps.x = x; ps.y = y; ps.u = u; ps.v = v; ps.rho = rho; }
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  virtual void step(Particles& ps, double dt, const RateFn& rates) = 0;
+  virtual int evaluations_per_step() const = 0;
+  void restore_start(Particles& ps) const { start_.restore(ps); }
+
+ protected:
+  StateCopy start_;
+};
+
+std::unique_ptr<Integrator> make_integrator(IntegratorKind kind);
+
+}  // namespace nappe

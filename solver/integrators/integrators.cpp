@@ -1,0 +1,108 @@
+// Classical four-stage Runge-Kutta, paper eqs. 13-14:
+//   k1 = L(U0), k2 = L(U0 + dt/2 k1), k3 = L(U0 + dt/2 k2), k4 = L(U0 + dt k3)
+//   U1 = U0 + dt/6 (k1 + 2 k2 + 2 k3 + k4)
+#include "integrators/integrators.hpp"
+
+namespace nappe {
+
+namespace {
+// a = base + s * k, for every state field
+void axpy_state(Particles& ps, const StateCopy& base, double s, const Rates& k) {
+  const std::size_t n = ps.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    ps.x[i] = base.x[i] + s * k.dx[i];
+    ps.y[i] = base.y[i] + s * k.dy[i];
+    ps.u[i] = base.u[i] + s * k.du[i];
+    ps.v[i] = base.v[i] + s * k.dv[i];
+    ps.rho[i] = base.rho[i] + s * k.drho[i];
+  }
+}
+void accumulate(Rates& acc, double w, const Rates& k, bool first) {
+  const std::size_t n = k.dx.size();
+  acc.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (first) {
+      acc.dx[i] = w * k.dx[i]; acc.dy[i] = w * k.dy[i]; acc.du[i] = w * k.du[i];
+      acc.dv[i] = w * k.dv[i]; acc.drho[i] = w * k.drho[i];
+    } else {
+      acc.dx[i] += w * k.dx[i]; acc.dy[i] += w * k.dy[i]; acc.du[i] += w * k.du[i];
+      acc.dv[i] += w * k.dv[i]; acc.drho[i] += w * k.drho[i];
+    }
+  }
+}
+}  // namespace
+
+void RK4::step(Particles& ps, double dt, const RateFn& rates) {
+  start_.save(ps);
+  rates(ps, k_);
+  accumulate(acc_, 1.0, k_, true);
+  axpy_state(ps, start_, 0.5 * dt, k_);
+  rates(ps, k_);
+  accumulate(acc_, 2.0, k_, false);
+  axpy_state(ps, start_, 0.5 * dt, k_);
+  rates(ps, k_);
+  accumulate(acc_, 2.0, k_, false);
+  axpy_state(ps, start_, dt, k_);
+  rates(ps, k_);
+  accumulate(acc_, 1.0, k_, false);
+  axpy_state(ps, start_, dt / 6.0, acc_);
+}
+
+// Predictor-corrector (Monaghan 1989): U* = U0 + dt/2 L(U0); U** = U0 + dt/2 L(U*);
+// U1 = 2 U** - U0. Second order, two evaluations per step.
+void PredictorCorrector::step(Particles& ps, double dt, const RateFn& rates) {
+  start_.save(ps);
+  rates(ps, k_);
+  axpy_state(ps, start_, 0.5 * dt, k_);
+  rates(ps, k_);
+  axpy_state(ps, start_, 0.5 * dt, k_);
+  const std::size_t n = ps.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    ps.x[i] = 2.0 * ps.x[i] - start_.x[i];
+    ps.y[i] = 2.0 * ps.y[i] - start_.y[i];
+    ps.u[i] = 2.0 * ps.u[i] - start_.u[i];
+    ps.v[i] = 2.0 * ps.v[i] - start_.v[i];
+    ps.rho[i] = 2.0 * ps.rho[i] - start_.rho[i];
+  }
+}
+
+// Symplectic velocity Verlet (kick-drift-kick), density advanced with the velocities:
+//   u_half = u0 + dt/2 a(U0), rho_half = rho0 + dt/2 drho(U0), x1 = x0 + dt u_half,
+//   u1 = u_half + dt/2 a(x1, u_half, rho_half), rho1 = rho_half + dt/2 drho(...).
+// Two evaluations per step (rates are not carried across the per-step re-sort).
+void Symplectic::step(Particles& ps, double dt, const RateFn& rates) {
+  start_.save(ps);
+  rates(ps, k_);
+  const std::size_t n = ps.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    ps.u[i] += 0.5 * dt * k_.du[i];
+    ps.v[i] += 0.5 * dt * k_.dv[i];
+    ps.rho[i] += 0.5 * dt * k_.drho[i];
+    if (k_.dx[i] != 0.0 || k_.dy[i] != 0.0) {  // moving particles only (walls have zero rates)
+      ps.x[i] += dt * ps.u[i];
+      ps.y[i] += dt * ps.v[i];
+    }
+  }
+  rates(ps, k_);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    ps.u[i] += 0.5 * dt * k_.du[i];
+    ps.v[i] += 0.5 * dt * k_.dv[i];
+    ps.rho[i] += 0.5 * dt * k_.drho[i];
+  }
+}
+
+std::unique_ptr<Integrator> make_integrator(IntegratorKind kind) {
+  switch (kind) {
+    case IntegratorKind::predictor_corrector: return std::make_unique<PredictorCorrector>();
+    case IntegratorKind::symplectic: return std::make_unique<Symplectic>();
+    case IntegratorKind::rk4: break;
+  }
+  return std::make_unique<RK4>();
+}
+
+}  // namespace nappe

@@ -1,0 +1,105 @@
+#pragma once
+// A case, validated and with every default filled in (SI units). Built from a TOML file by
+// io/case_file; everything downstream reads this, never the file.
+#include <array>
+#include <map>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "geometry/polygon.hpp"
+#include "scheme.hpp"
+
+namespace nappe {
+
+using ParamValue = std::variant<double, std::string, std::vector<double>, bool>;
+using ParamMap = std::map<std::string, ParamValue>;
+
+struct SolidRegion {
+  std::string name;
+  Polygon shape;
+};
+
+enum class InitialPressure { hydrostatic, zero, strain_disc };
+
+struct WaterRegion {
+  std::string name;
+  Polygon shape;
+  bool is_circle = false;
+  double cx = 0, cy = 0, radius = 0;             // when is_circle
+  std::array<double, 2> velocity{0.0, 0.0};      // m/s
+  std::array<double, 4> velocity_gradient{0, 0, 0, 0};  // du/dx du/dy dv/dx dv/dy (1/s)
+  InitialPressure initial_pressure = InitialPressure::hydrostatic;
+};
+
+struct ProbeSpec {
+  std::string type, name;
+  ParamMap params;  // validated against the probe type's keys
+  double get(const std::string& k, double dflt) const {
+    auto it = params.find(k);
+    return it == params.end() ? dflt : std::get<double>(it->second);
+  }
+  std::vector<double> get_vec(const std::string& k, std::vector<double> dflt = {}) const {
+    auto it = params.find(k);
+    return it == params.end() ? dflt : std::get<std::vector<double>>(it->second);
+  }
+  std::string get_str(const std::string& k, std::string dflt) const {
+    auto it = params.find(k);
+    return it == params.end() ? dflt : std::get<std::string>(it->second);
+  }
+};
+
+struct CheckSpec {
+  std::string metric, unit, label;
+  bool has_min = false, has_max = false, has_reference = false;
+  double min = 0, max = 0, reference = 0, tolerance = 0, rel_tolerance = 0;
+  std::vector<std::string> only_wall;  // empty: any wall treatment
+  double max_dx = 0;                   // > 0: applies only when dx <= max_dx
+  double min_dx = 0;                   // > 0: applies only when dx >= min_dx
+};
+
+struct Case {
+  std::string name, description;
+  std::string source_path;  // the file it was read from
+  std::string source_dir;   // its folder (reference data sits beside it)
+
+  // [physics]
+  double rho0 = 1000.0, gamma = 7.0, gravity = 9.81, c0 = 0.0, c0_factor = 10.0, u_max = 0.0;
+  // [discretisation]
+  double dx = 0.01;
+  KernelKind kernel = KernelKind::modified_gaussian;
+  double h_over_dx = 0.0;  // 0: the kernel's default
+  std::array<double, 2> lattice_origin{0.0, 0.0};
+  // [scheme]
+  WallKind wall = WallKind::hybrid;
+  DensityKind density = DensityKind::rusanov;
+  IntegratorKind integrator = IntegratorKind::rk4;
+  double cfl = 0.0;  // 0: the integrator's default
+  double delta = 0.1;
+  double artificial_viscosity = -1.0;  // < 0: automatic (0.02 with density = none, else 0)
+  // [wall]
+  double repulsion_coefficient = 0.01, repulsion_range = 1.5, lj_coefficient = 5.0, lj_height = 0.0;
+  // [time]
+  double t_end = 1.0, output_interval = 0.01, snapshot_interval = 0.0;
+  std::vector<double> snapshot_times;
+  // [domain]
+  std::array<double, 4> domain{0, 0, 0, 0};  // xmin ymin xmax ymax
+  bool domain_auto = true;
+  // [guard]
+  double max_density_deviation = 0.3;  // |rho/rho0 - 1| above this stops the run
+
+  std::vector<SolidRegion> solids;
+  std::vector<WaterRegion> water;
+  std::vector<ProbeSpec> probes;
+  std::vector<CheckSpec> checks;
+
+  // Derived numbers (filled by resolve()).
+  double h() const;
+  double effective_cfl() const;
+  double effective_alpha() const;
+  double water_height() const;      // H: top of water minus lowest water point
+  double effective_u_max() const;   // sqrt(2 g H) unless set
+  double effective_c0() const;      // c0_factor * u_max unless set
+};
+
+}  // namespace nappe

@@ -1,0 +1,493 @@
+#include "io/case_file.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <span>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <toml++/toml.h>
+
+#include "probes/probe_types.hpp"
+
+namespace nappe {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+std::string where(const toml::node* n) {
+  if (!n) return "";
+  const auto& s = n->source();
+  return s.begin.line ? fmt::format(" (line {})", s.begin.line) : "";
+}
+
+std::string join_names(std::span<const std::string_view> names) {
+  std::string s;
+  for (auto n : names) s += (s.empty() ? "" : ", ") + std::string(n);
+  return s;
+}
+
+std::string show(const toml::node& n) {
+  if (n.is_table()) return "a table";
+  if (n.is_array()) return "an array";
+  if (auto s = n.as_string()) return fmt::format("\"{}\"", s->get());
+  if (auto i = n.as_integer()) return fmt::format("{}", i->get());
+  if (auto f = n.as_floating_point()) return fmt::format("{}", f->get());
+  if (auto b = n.as_boolean()) return b->get() ? "true" : "false";
+  return "a date or time";
+}
+
+// Reads one table, remembering which keys were used so that the rest can be reported as
+// unknown. Every read also records a KeyDoc, so that the same code documents the keys.
+class Reader {
+ public:
+  Reader(std::string file, std::vector<KeyDoc>* docs) : file_(std::move(file)), docs_(docs) {}
+
+  [[noreturn]] void fail(const std::string& key, const toml::node* n, const std::string& what) const {
+    throw CaseError(fmt::format("{}: key '{}'{}: {}", file_, key, where(n), what));
+  }
+
+  const toml::node* find(const toml::table& t, const std::string& prefix, const std::string& key) {
+    used_.insert(prefix + key);
+    return t.get(key);
+  }
+
+  void number(const toml::table& t, const std::string& prefix, const std::string& key, double& out,
+              const char* unit, double lo, double hi, bool lo_open, const char* doc) {
+    const std::string full = prefix + key;
+    record(full, "number", unit, fmt::format("{}", out), range_text(lo, hi, lo_open), doc);
+    const toml::node* n = find(t, prefix, key);
+    if (!n) return;
+    double v;
+    if (auto f = n->as_floating_point()) v = f->get();
+    else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
+    else fail(full, n, fmt::format("found {}, expected a number in {} ({})", show(*n), range_text(lo, hi, lo_open), unit));
+    if (!std::isfinite(v) || v < lo || v > hi || (lo_open && v == lo))
+      fail(full, n, fmt::format("found {}, allowed {} ({})", v, range_text(lo, hi, lo_open), unit));
+    out = v;
+  }
+
+  template <class E, std::size_t N>
+  void choice(const toml::table& t, const std::string& prefix, const std::string& key, E& out,
+              const std::string_view (&names)[N], const char* doc) {
+    const std::string full = prefix + key;
+    const std::string allowed = join_names(names);
+    record(full, "string", "-", std::string(names[int(out)]), allowed, doc);
+    const toml::node* n = find(t, prefix, key);
+    if (!n) return;
+    auto s = n->as_string();
+    if (!s) fail(full, n, fmt::format("found {}, expected one of: {}", show(*n), allowed));
+    for (std::size_t i = 0; i < N; ++i)
+      if (names[i] == s->get()) { out = static_cast<E>(i); return; }
+    fail(full, n, fmt::format("found \"{}\", allowed: {}", s->get(), allowed));
+  }
+
+  void string(const toml::table& t, const std::string& prefix, const std::string& key, std::string& out,
+              const char* doc) {
+    const std::string full = prefix + key;
+    record(full, "string", "-", out.empty() ? "\"\"" : out, "any text", doc);
+    const toml::node* n = find(t, prefix, key);
+    if (!n) return;
+    auto s = n->as_string();
+    if (!s) fail(full, n, fmt::format("found {}, expected a string", show(*n)));
+    out = s->get();
+  }
+
+  std::vector<double> numbers(const toml::node* n, const std::string& full, std::size_t want, const char* what) {
+    auto a = n ? n->as_array() : nullptr;
+    if (!a) fail(full, n, fmt::format("found {}, expected {}", n ? show(*n) : "nothing", what));
+    std::vector<double> v;
+    for (const auto& e : *a) {
+      if (auto f = e.as_floating_point()) v.push_back(f->get());
+      else if (auto i = e.as_integer()) v.push_back(static_cast<double>(i->get()));
+      else fail(full, &e, fmt::format("found {} in the array, expected {}", show(e), what));
+      if (!std::isfinite(v.back())) fail(full, &e, "found a non-finite number");
+    }
+    if (want && v.size() != want) fail(full, n, fmt::format("found {} numbers, expected {}", v.size(), what));
+    return v;
+  }
+
+  void number_list(const toml::table& t, const std::string& prefix, const std::string& key,
+                   std::vector<double>& out, std::size_t want, const char* unit, const char* what,
+                   const char* doc) {
+    const std::string full = prefix + key;
+    record(full, "array", unit, fmt::format("[{}]", fmt::join(out, ", ")), what, doc);
+    const toml::node* n = find(t, prefix, key);
+    if (n) out = numbers(n, full, want, what);
+  }
+
+  // Keys present in t (under prefix) but never read.
+  void reject_unknown(const toml::table& t, const std::string& prefix, const std::string& allowed_hint) const {
+    for (const auto& [k, node] : t) {
+      const std::string full = prefix + std::string(k.str());
+      if (!used_.count(full))
+        fail(full, &node, fmt::format("unknown key; allowed here: {}", allowed_hint));
+    }
+  }
+
+  std::string allowed_under(const std::string& prefix) const {
+    std::string s;
+    for (const auto& u : used_)
+      if (u.rfind(prefix, 0) == 0 && u.find('.', prefix.size()) == std::string::npos)
+        s += (s.empty() ? "" : ", ") + u.substr(prefix.size());
+    return s;
+  }
+
+  const std::string& file() const { return file_; }
+
+ private:
+  static std::string range_text(double lo, double hi, bool lo_open) {
+    const std::string l = lo == -kInf ? "(-inf" : fmt::format("{}{}", lo_open ? "(" : "[", lo);
+    const std::string h = hi == kInf ? "inf)" : fmt::format("{}]", hi);
+    return l + ", " + h;
+  }
+  void record(const std::string& key, const char* type, const char* unit, std::string dflt, std::string allowed,
+              const char* doc) {
+    if (docs_) docs_->push_back({key, type, unit, std::move(dflt), std::move(allowed), doc});
+  }
+
+  std::string file_;
+  std::vector<KeyDoc>* docs_;
+  std::set<std::string> used_;
+};
+
+const toml::table& sub_table(Reader& r, const toml::table& root, const std::string& key) {
+  static const toml::table empty;
+  const toml::node* n = r.find(root, "", key);
+  if (!n) return empty;
+  if (!n->is_table()) r.fail(key, n, fmt::format("found {}, expected a table [{}]", show(*n), key));
+  return *n->as_table();
+}
+
+Polygon read_shape(Reader& r, const toml::table& t, const std::string& prefix, bool allow_circle, bool& is_circle,
+                   double& cx, double& cy, double& radius) {
+  const toml::node* rect = r.find(t, prefix, "rect");
+  const toml::node* poly = r.find(t, prefix, "polygon");
+  const toml::node* circ = allow_circle ? r.find(t, prefix, "circle") : nullptr;
+  const int given = (rect != nullptr) + (poly != nullptr) + (circ != nullptr);
+  const std::string shapes = allow_circle ? "rect, polygon or circle" : "rect or polygon";
+  if (given != 1)
+    r.fail(prefix + "rect", rect ? rect : (poly ? poly : circ),
+           fmt::format("give exactly one shape ({}); found {}", shapes, given));
+  is_circle = false;
+  if (rect) {
+    auto v = r.numbers(rect, prefix + "rect", 4, "[x0, y0, x1, y1] in metres");
+    if (!(v[2] > v[0] && v[3] > v[1])) r.fail(prefix + "rect", rect, "needs x1 > x0 and y1 > y0");
+    return Polygon::rectangle(v[0], v[1], v[2], v[3]);
+  }
+  if (circ) {
+    auto v = r.numbers(circ, prefix + "circle", 3, "[cx, cy, radius] in metres");
+    if (!(v[2] > 0)) r.fail(prefix + "circle", circ, "needs radius > 0");
+    is_circle = true;
+    cx = v[0]; cy = v[1]; radius = v[2];
+    return Polygon::circle(cx, cy, radius, 256);
+  }
+  auto a = poly->as_array();
+  if (!a || a->size() < 3) r.fail(prefix + "polygon", poly, "expected an array of at least 3 points [[x, y], ...]");
+  Polygon p;
+  for (const auto& e : *a) {
+    auto xy = r.numbers(&e, prefix + "polygon", 2, "points [x, y] in metres");
+    p.v.push_back({xy[0], xy[1]});
+  }
+  if (std::abs(p.signed_area()) <= 0) r.fail(prefix + "polygon", poly, "has zero area");
+  p.make_counter_clockwise();
+  return p;
+}
+
+const toml::array* array_of_tables(Reader& r, const toml::table& root, const std::string& key) {
+  const toml::node* n = r.find(root, "", key);
+  if (!n) return nullptr;
+  auto a = n->as_array();
+  if (!a || !a->is_array_of_tables()) r.fail(key, n, fmt::format("expected [[{}]] tables", key));
+  return a;
+}
+
+void read_probes(Reader& r, const toml::table& root, Case& c) {
+  auto a = array_of_tables(r, root, "probe");
+  if (!a) return;
+  std::string types;
+  for (const auto& pt : probe_types()) types += (types.empty() ? "" : ", ") + pt.type;
+  int idx = 0;
+  for (const auto& e : *a) {
+    const auto& t = *e.as_table();
+    const std::string prefix = fmt::format("probe[{}].", idx++);
+    ProbeSpec spec;
+    std::string type;
+    const toml::node* tn = t.get("type");
+    if (!tn || !tn->as_string()) r.fail(prefix + "type", tn ? tn : &e, fmt::format("required; one of: {}", types));
+    type = tn->as_string()->get();
+    const ProbeType* pt = find_probe_type(type);
+    if (!pt) r.fail(prefix + "type", tn, fmt::format("found \"{}\", allowed: {}", type, types));
+    spec.type = type;
+    spec.name = type;
+    std::string allowed = "type, name";
+    for (const auto& k : pt->keys) allowed += ", " + k.name;
+    for (const auto& [k, node] : t) {
+      const std::string key(k.str());
+      if (key == "type") continue;
+      if (key == "name") {
+        if (!node.as_string()) r.fail(prefix + key, &node, "expected a string");
+        spec.name = node.as_string()->get();
+        continue;
+      }
+      const ProbeKey* pk = nullptr;
+      for (const auto& cand : pt->keys)
+        if (cand.name == key) pk = &cand;
+      if (!pk) r.fail(prefix + key, &node, fmt::format("unknown key for a '{}' probe; allowed: {}", type, allowed));
+      switch (pk->kind) {
+        case ParamKind::number:
+          if (auto f = node.as_floating_point()) spec.params[key] = f->get();
+          else if (auto i = node.as_integer()) spec.params[key] = static_cast<double>(i->get());
+          else r.fail(prefix + key, &node, fmt::format("found {}, expected a number ({})", show(node), pk->unit));
+          break;
+        case ParamKind::vector: spec.params[key] = r.numbers(&node, prefix + key, 0, "an array of numbers"); break;
+        case ParamKind::string:
+          if (!node.as_string()) r.fail(prefix + key, &node, "expected a string");
+          spec.params[key] = node.as_string()->get();
+          break;
+        case ParamKind::boolean:
+          if (!node.as_boolean()) r.fail(prefix + key, &node, "expected true or false");
+          spec.params[key] = node.as_boolean()->get();
+          break;
+      }
+    }
+    for (const auto& k : pt->keys)
+      if (k.required && !spec.params.count(k.name))
+        r.fail(prefix + k.name, &e, fmt::format("required for a '{}' probe: {} ({})", type, k.doc, k.unit));
+    for (const auto& other : c.probes)
+      if (other.name == spec.name)
+        r.fail(prefix + "name", &e, fmt::format("probe name \"{}\" is used twice; give each probe its own name", spec.name));
+    c.probes.push_back(std::move(spec));
+  }
+}
+
+void read_checks(Reader& r, const toml::table& root, Case& c) {
+  auto a = array_of_tables(r, root, "check");
+  if (!a) return;
+  int idx = 0;
+  for (const auto& e : *a) {
+    const auto& t = *e.as_table();
+    const std::string prefix = fmt::format("check[{}].", idx++);
+    CheckSpec ck;
+    r.string(t, prefix, "metric", ck.metric, "the metric this check reads (a name in summary.json metrics)");
+    if (ck.metric.empty()) r.fail(prefix + "metric", &e, "required: the name of a metric");
+    r.string(t, prefix, "unit", ck.unit, "unit of the metric, for the report");
+    r.string(t, prefix, "label", ck.label, "what the check asserts, in words");
+    double v = 0;
+    const auto take = [&](const char* key, double& out, bool& flag, const char* doc) {
+      if (t.get(key)) { flag = true; r.number(t, prefix, key, v, "metric's unit", -kInf, kInf, false, doc); out = v; }
+      else r.find(t, prefix, key);
+    };
+    bool dummy = false;
+    take("min", ck.min, ck.has_min, "the metric must be >= min");
+    take("max", ck.max, ck.has_max, "the metric must be <= max");
+    take("reference", ck.reference, ck.has_reference, "reference value");
+    take("tolerance", ck.tolerance, dummy, "|metric - reference| <= tolerance");
+    take("rel_tolerance", ck.rel_tolerance, dummy, "|metric/reference - 1| <= rel_tolerance");
+    r.number(t, prefix, "max_dx", ck.max_dx, "m", 0, kInf, false, "the check applies only when dx <= max_dx (0: always)");
+    r.number(t, prefix, "min_dx", ck.min_dx, "m", 0, kInf, false, "the check applies only when dx >= min_dx (0: always)");
+    if (const toml::node* n = r.find(t, prefix, "only_wall")) {
+      auto arr = n->as_array();
+      if (!arr) r.fail(prefix + "only_wall", n, "expected an array of wall treatment names");
+      for (const auto& w : *arr) {
+        if (!w.as_string()) r.fail(prefix + "only_wall", &w, "expected wall treatment names");
+        bool ok = false;
+        for (auto nm : kWallNames) ok |= nm == w.as_string()->get();
+        if (!ok) r.fail(prefix + "only_wall", &w, fmt::format("found \"{}\", allowed: {}", w.as_string()->get(), join_names(kWallNames)));
+        ck.only_wall.push_back(w.as_string()->get());
+      }
+    }
+    if (!ck.has_min && !ck.has_max && !ck.has_reference)
+      r.fail(prefix + "metric", &e, "a check needs min, max, or reference with tolerance or rel_tolerance");
+    if (ck.has_reference && ck.tolerance <= 0 && ck.rel_tolerance <= 0)
+      r.fail(prefix + "reference", &e, "a reference needs tolerance > 0 or rel_tolerance > 0");
+    r.reject_unknown(t, prefix, r.allowed_under(prefix));
+    c.checks.push_back(std::move(ck));
+  }
+}
+
+void apply_override(toml::table& root, const std::string& assignment, const std::string& file) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw CaseError(fmt::format("{}: --set '{}': expected key=value, e.g. --set scheme.wall=dummy", file, assignment));
+  const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{{"v", value}};  // a bare word: take it as a string
+  }
+  toml::table* t = &root;
+  std::size_t start = 0;
+  for (std::size_t dot; (dot = key.find('.', start)) != std::string::npos; start = dot + 1) {
+    const std::string part = key.substr(start, dot - start);
+    toml::node* n = t->get(part);
+    if (!n) { t->insert(part, toml::table{}); n = t->get(part); }
+    if (!n->is_table())
+      throw CaseError(fmt::format("{}: --set '{}': '{}' is not a table (arrays of tables cannot be set)", file, assignment, part));
+    t = n->as_table();
+  }
+  t->insert_or_assign(key.substr(start), *parsed.get("v"));
+}
+
+Case read(const toml::table& root, const std::string& file, std::vector<KeyDoc>* docs) {
+  Reader r(file, docs);
+  Case c;
+  c.source_path = file;
+  r.string(root, "", "name", c.name, "case name (runs go to runs/<name>)");
+  r.string(root, "", "description", c.description, "what the case checks, in one line");
+
+  const auto& ph = sub_table(r, root, "physics");
+  r.number(ph, "physics.", "rho0", c.rho0, "kg/m^3", 0, kInf, true, "reference density");
+  r.number(ph, "physics.", "gamma", c.gamma, "-", 1, 20, true, "Tait exponent (eq. 4)");
+  r.number(ph, "physics.", "gravity", c.gravity, "m/s^2", 0, 1000, false, "gravity, pointing in -y");
+  r.number(ph, "physics.", "c0", c.c0, "m/s", 0, kInf, false, "reference sound speed; 0: c0_factor * u_max");
+  r.number(ph, "physics.", "c0_factor", c.c0_factor, "-", 1, 1000, false, "c0 = c0_factor * u_max when c0 = 0");
+  r.number(ph, "physics.", "u_max", c.u_max, "m/s", 0, kInf, false,
+           "expected largest speed; 0: sqrt(2 g H) with H the height of the water (or the initial speed if larger)");
+  r.reject_unknown(ph, "physics.", r.allowed_under("physics."));
+
+  const auto& di = sub_table(r, root, "discretisation");
+  r.number(di, "discretisation.", "dx", c.dx, "m", 0, 100, true, "initial particle spacing Delta");
+  r.choice(di, "discretisation.", "kernel", c.kernel, kKernelNames, "smoothing kernel");
+  r.number(di, "discretisation.", "h_over_dx", c.h_over_dx, "-", 0, 4, false,
+           "smoothing length h / Delta; 0: the kernel's default (modified_gaussian 1, others 1.5)");
+  std::vector<double> origin{c.lattice_origin[0], c.lattice_origin[1]};
+  r.number_list(di, "discretisation.", "lattice_origin", origin, 2, "m", "[x, y]",
+                "a point of the particle lattice (fluid and dummy layers lie on it)");
+  c.lattice_origin = {origin[0], origin[1]};
+  r.reject_unknown(di, "discretisation.", r.allowed_under("discretisation."));
+
+  const auto& sc = sub_table(r, root, "scheme");
+  r.choice(sc, "scheme.", "wall", c.wall, kWallNames, "wall treatment");
+  r.choice(sc, "scheme.", "density", c.density, kDensityNames, "density treatment");
+  r.choice(sc, "scheme.", "integrator", c.integrator, kIntegratorNames, "time integrator");
+  r.number(sc, "scheme.", "cfl", c.cfl, "-", 0, 10, false,
+           "CFL number C_n of eq. 15; 0: the integrator's default (rk4 0.4, others 0.2)");
+  r.number(sc, "scheme.", "delta", c.delta, "-", 0, 1, false, "delta-SPH coefficient (density = delta_sph)");
+  r.number(sc, "scheme.", "artificial_viscosity", c.artificial_viscosity, "-", -1, 10, false,
+           "Monaghan alpha; negative: automatic (0.02 with density = none, else 0)");
+  r.reject_unknown(sc, "scheme.", r.allowed_under("scheme."));
+
+  const auto& wa = sub_table(r, root, "wall");
+  r.number(wa, "wall.", "repulsion_coefficient", c.repulsion_coefficient, "-", 0, 100, false,
+           "hybrid wall: K = coefficient * b0 gamma / rho0 (eq. 12)");
+  r.number(wa, "wall.", "repulsion_range", c.repulsion_range, "-", 0, 3, true, "hybrid wall: k_s, range of Psi in h");
+  r.number(wa, "wall.", "lj_coefficient", c.lj_coefficient, "-", 0, 1000, false, "lennard_jones: D = coefficient * g * H");
+  r.number(wa, "wall.", "lj_height", c.lj_height, "m", 0, kInf, false, "lennard_jones: H; 0: the water height");
+  r.reject_unknown(wa, "wall.", r.allowed_under("wall."));
+
+  const auto& ti = sub_table(r, root, "time");
+  r.number(ti, "time.", "t_end", c.t_end, "s", 0, 1e6, true, "simulated end time");
+  r.number(ti, "time.", "output_interval", c.output_interval, "s", 0, 1e6, true, "probe sampling interval");
+  r.number(ti, "time.", "snapshot_interval", c.snapshot_interval, "s", 0, 1e6, false,
+           "VTK snapshot interval; 0: only snapshot_times and the end");
+  r.number_list(ti, "time.", "snapshot_times", c.snapshot_times, 0, "s", "times in (0, t_end]",
+                "extra snapshot times, hit exactly");
+  for (double st : c.snapshot_times)
+    if (!(st > 0)) r.fail("time.snapshot_times", ti.get("snapshot_times"), fmt::format("found {}, times must be > 0", st));
+  r.reject_unknown(ti, "time.", r.allowed_under("time."));
+
+  const auto& dm = sub_table(r, root, "domain");
+  std::vector<double> box;
+  r.number_list(dm, "domain.", "box", box, 4, "m", "[xmin, ymin, xmax, ymax]",
+                "particles leaving it are lost; default: the geometry's bounding box plus 10 %");
+  if (!box.empty()) {
+    if (!(box[2] > box[0] && box[3] > box[1])) r.fail("domain.box", dm.get("box"), "needs xmax > xmin and ymax > ymin");
+    c.domain = {box[0], box[1], box[2], box[3]};
+    c.domain_auto = false;
+  }
+  r.reject_unknown(dm, "domain.", r.allowed_under("domain."));
+
+  const auto& gu = sub_table(r, root, "guard");
+  r.number(gu, "guard.", "max_density_deviation", c.max_density_deviation, "-", 0, 10, true,
+           "the run stops with a diagnosis when |rho/rho0 - 1| exceeds this");
+  r.reject_unknown(gu, "guard.", r.allowed_under("guard."));
+
+  if (auto a = array_of_tables(r, root, "solid")) {
+    int idx = 0;
+    for (const auto& e : *a) {
+      const auto& t = *e.as_table();
+      const std::string prefix = fmt::format("solid[{}].", idx++);
+      SolidRegion s;
+      s.name = fmt::format("solid{}", idx - 1);
+      r.string(t, prefix, "name", s.name, "label");
+      bool circ; double cx, cy, rad;
+      s.shape = read_shape(r, t, prefix, false, circ, cx, cy, rad);
+      r.reject_unknown(t, prefix, "name, rect, polygon");
+      c.solids.push_back(std::move(s));
+    }
+  }
+  if (auto a = array_of_tables(r, root, "water")) {
+    int idx = 0;
+    for (const auto& e : *a) {
+      const auto& t = *e.as_table();
+      const std::string prefix = fmt::format("water[{}].", idx++);
+      WaterRegion w;
+      w.name = fmt::format("water{}", idx - 1);
+      r.string(t, prefix, "name", w.name, "label");
+      w.shape = read_shape(r, t, prefix, true, w.is_circle, w.cx, w.cy, w.radius);
+      std::vector<double> vel{0, 0}, grad{0, 0, 0, 0};
+      r.number_list(t, prefix, "velocity", vel, 2, "m/s", "[u, v]", "initial velocity");
+      r.number_list(t, prefix, "velocity_gradient", grad, 4, "1/s", "[du/dx, du/dy, dv/dx, dv/dy]",
+                    "initial velocity gradient about the origin");
+      w.velocity = {vel[0], vel[1]};
+      w.velocity_gradient = {grad[0], grad[1], grad[2], grad[3]};
+      static constexpr std::string_view kPressures[] = {"hydrostatic", "zero", "strain_disc"};
+      r.choice(t, prefix, "initial_pressure", w.initial_pressure, kPressures,
+               "hydrostatic: rho0 g (eta - y); zero; strain_disc: Monaghan's exact p = rho0 A^2 (R^2 - r^2)/2 for a "
+               "disc under pure strain u = -A x, v = A y");
+      if (w.initial_pressure == InitialPressure::strain_disc && !w.is_circle)
+        r.fail(prefix + "initial_pressure", t.get("initial_pressure"), "strain_disc needs a circle shape");
+      r.reject_unknown(t, prefix, r.allowed_under(prefix));
+      c.water.push_back(std::move(w));
+    }
+  }
+  read_probes(r, root, c);
+  read_checks(r, root, c);
+  r.reject_unknown(root, "", "name, description, physics, discretisation, scheme, wall, time, domain, guard, "
+                             "solid, water, probe, check");
+  if (!docs) {
+    if (c.name.empty()) r.fail("name", nullptr, "required: a case name");
+    if (c.water.empty()) r.fail("water", nullptr, "a case needs at least one [[water]] region");
+  }
+  return c;
+}
+
+}  // namespace
+
+Case parse_case_string(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
+  toml::table root;
+  try {
+    root = toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    throw CaseError(fmt::format("{}: syntax error at line {}, column {}: {}", file, e.source().begin.line,
+                                e.source().begin.column, e.description()));
+  }
+  for (const auto& o : overrides) apply_override(root, o, file);
+  return read(root, file, nullptr);
+}
+
+Case load_case(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw CaseError(fmt::format("{}: cannot open the case file (does it exist? is it readable?)", path));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  Case c = parse_case_string(ss.str(), path, overrides);
+  c.source_dir = std::filesystem::absolute(path).parent_path().string();
+  return c;
+}
+
+std::vector<KeyDoc> key_docs() {
+  std::vector<KeyDoc> docs;
+  toml::table empty;
+  read(empty, "", &docs);
+  return docs;
+}
+
+}  // namespace nappe

@@ -1,0 +1,114 @@
+#pragma once
+// 2D SPH smoothing kernels, one table in the style of SWIFT's kernel_hydro.h:
+// every kernel is a dimensionless shape f(q) on 0 <= q < k (q = r/h) with a normalisation
+// sigma, and W(r, h) = sigma / h^2 * f(r/h). The normalisation lives only here.
+//
+// For the pair loop each kernel also gives g(q^2) = f'(q)/q, so that
+//   grad_i W_ij = x_ij * sigma / h^4 * g(q^2)        (no square root where avoidable)
+#include <cmath>
+#include <numbers>
+#include <string_view>
+
+namespace nappe {
+
+enum class KernelKind { modified_gaussian, wendland_c2, cubic_spline };
+
+// Paper eq. 5: truncated Gaussian, k = 3, shifted so that W(k) = 0.
+// sigma = 1 / (pi [1 - (1 + k^2) exp(-k^2)]).
+struct ModifiedGaussian {
+  static constexpr double k = 3.0;
+  static constexpr double default_h_over_dx = 1.0;
+  static constexpr std::string_view name = "modified_gaussian";
+  static double sigma() {
+    return 1.0 / (std::numbers::pi * (1.0 - (1.0 + k * k) * std::exp(-k * k)));
+  }
+  static double f(double q) { return q < k ? std::exp(-q * q) - std::exp(-k * k) : 0.0; }
+  static double g_of_q2(double q2) { return q2 < k * k ? -2.0 * std::exp(-q2) : 0.0; }
+};
+
+// Wendland (1995) C2, 2D, support 2h: f = (1 - q/2)^4 (1 + 2q), sigma = 7 / (4 pi).
+struct WendlandC2 {
+  static constexpr double k = 2.0;
+  static constexpr double default_h_over_dx = 1.5;
+  static constexpr std::string_view name = "wendland_c2";
+  static double sigma() { return 7.0 / (4.0 * std::numbers::pi); }
+  static double f(double q) {
+    if (q >= k) return 0.0;
+    const double a = 1.0 - 0.5 * q;
+    return a * a * a * a * (1.0 + 2.0 * q);
+  }
+  // f'(q) = -5 q (1 - q/2)^3
+  static double g_of_q2(double q2) {
+    if (q2 >= k * k) return 0.0;
+    const double a = 1.0 - 0.5 * std::sqrt(q2);
+    return -5.0 * a * a * a;
+  }
+};
+
+// Monaghan & Lattanzio (1985) cubic spline, 2D, support 2h, sigma = 10 / (7 pi).
+struct CubicSpline {
+  static constexpr double k = 2.0;
+  static constexpr double default_h_over_dx = 1.5;
+  static constexpr std::string_view name = "cubic_spline";
+  static double sigma() { return 10.0 / (7.0 * std::numbers::pi); }
+  static double f(double q) {
+    if (q < 1.0) return 1.0 - 1.5 * q * q + 0.75 * q * q * q;
+    if (q < 2.0) { const double a = 2.0 - q; return 0.25 * a * a * a; }
+    return 0.0;
+  }
+  // f'(q)/q: -3 + 2.25 q (q < 1), -0.75 (2 - q)^2 / q (1 <= q < 2)
+  static double g_of_q2(double q2) {
+    if (q2 >= 4.0) return 0.0;
+    const double q = std::sqrt(q2);
+    if (q < 1.0) return -3.0 + 2.25 * q;
+    const double a = 2.0 - q;
+    return -0.75 * a * a / q;
+  }
+};
+
+// A kernel at a given smoothing length h: W, grad W, support radius.
+template <class Shape>
+struct Kernel {
+  using shape = Shape;
+  double h, support, support2, w_scale, grad_scale, inv_h2;
+  explicit Kernel(double h_)
+      : h(h_), support(Shape::k * h_), support2(support * support),
+        w_scale(Shape::sigma() / (h_ * h_)), grad_scale(Shape::sigma() / (h_ * h_ * h_ * h_)),
+        inv_h2(1.0 / (h_ * h_)) {}
+  double w(double r) const { return w_scale * Shape::f(r / h); }
+  double w_r2(double r2) const { return w_scale * Shape::f(std::sqrt(r2) / h); }
+  // grad_i W_ij = x_ij * grad_factor(r^2)
+  double grad_factor(double r2) const { return grad_scale * Shape::g_of_q2(r2 * inv_h2); }
+  // dW/dr
+  double dw_dr(double r) const { return r * grad_factor(r * r); }
+};
+
+// Calls fn(Kernel<Shape>{h}) for the kernel named by kind: the one place a kernel is chosen.
+template <class Fn>
+decltype(auto) with_kernel(KernelKind kind, double h, Fn&& fn) {
+  switch (kind) {
+    case KernelKind::wendland_c2: return fn(Kernel<WendlandC2>(h));
+    case KernelKind::cubic_spline: return fn(Kernel<CubicSpline>(h));
+    case KernelKind::modified_gaussian: break;
+  }
+  return fn(Kernel<ModifiedGaussian>(h));
+}
+
+inline double kernel_support_factor(KernelKind kind) {
+  switch (kind) {
+    case KernelKind::wendland_c2: return WendlandC2::k;
+    case KernelKind::cubic_spline: return CubicSpline::k;
+    case KernelKind::modified_gaussian: break;
+  }
+  return ModifiedGaussian::k;
+}
+inline double kernel_default_h_over_dx(KernelKind kind) {
+  switch (kind) {
+    case KernelKind::wendland_c2: return WendlandC2::default_h_over_dx;
+    case KernelKind::cubic_spline: return CubicSpline::default_h_over_dx;
+    case KernelKind::modified_gaussian: break;
+  }
+  return ModifiedGaussian::default_h_over_dx;
+}
+
+}  // namespace nappe

@@ -1,0 +1,65 @@
+// Still water at rest (SPEC section 8, issue "walls"): the pressure against p = rho0 g (eta - y)
+// with eta the effective free surface (Delta/2 above the top fluid row), errors divided by
+// rho0 g H; the largest speed after the initial transient; the first row's gap to the floor.
+#include <algorithm>
+#include <cmath>
+
+#include "probes/probe.hpp"
+#include "probes/probes.hpp"
+
+namespace nappe {
+
+class Hydrostatic final : public Probe {
+ public:
+  using Probe::Probe;
+  std::vector<std::string> columns() const override { return {"pressure_l2_error", "max_speed"}; }
+  void sample(const ProbeContext& ctx, std::vector<double>& row) override {
+    const Errors e = errors(ctx);
+    row.insert(row.end(), {e.l2, speed(ctx)});
+  }
+  void after_step(const ProbeContext& ctx) override {
+    if (ctx.t >= after(ctx)) max_speed_ = std::max(max_speed_, speed(ctx));
+  }
+  void finish(const ProbeContext& ctx, Metrics& m) override {
+    const Errors e = errors(ctx);
+    m["pressure_l2_error"] = e.l2;
+    m["near_wall_pressure_rms"] = e.near_wall;
+    m["max_speed"] = max_speed_;
+    m["max_speed_limit"] = 0.01 * std::sqrt(ctx.c.gravity * ctx.c.water_height());
+    // First fluid row: particles within 1.5 dx of the floor (the bottom of the lowest water region).
+    double floor_y = INFINITY;
+    for (const auto& w : ctx.c.water) { double x0, y0, x1, y1; w.shape.bounds(x0, y0, x1, y1); floor_y = std::min(floor_y, y0); }
+    double gap = 0; long n = 0;
+    for (std::size_t i = 0; i < ctx.ps.size(); ++i)
+      if (ctx.ps.kind[i] == Kind::fluid && ctx.ps.y[i] - floor_y < 1.5 * ctx.c.dx) { gap += ctx.ps.y[i] - floor_y; ++n; }
+    m["wall_gap"] = n ? gap / n / ctx.c.dx : NAN;
+  }
+
+ private:
+  struct Errors { double l2, near_wall; };
+  double after(const ProbeContext& ctx) const { return std::min(spec_.get("after", 1.0), 0.5 * ctx.c.t_end); }
+  static double speed(const ProbeContext& ctx) {
+    double s = 0;
+    for (std::size_t i = 0; i < ctx.ps.size(); ++i)
+      if (ctx.ps.kind[i] == Kind::fluid) s = std::max(s, std::hypot(ctx.ps.u[i], ctx.ps.v[i]));
+    return s;
+  }
+  Errors errors(const ProbeContext& ctx) const {
+    const double eta = ctx.scene.water_eta.empty() ? 0 : ctx.scene.water_eta[0];
+    const double scale = ctx.c.rho0 * ctx.c.gravity * ctx.c.water_height();
+    const double band = spec_.get("near_wall", 3.0) * ctx.c.dx;
+    double s = 0, sw = 0; long n = 0, nw = 0;
+    for (std::size_t i = 0; i < ctx.ps.size(); ++i) {
+      if (ctx.ps.kind[i] != Kind::fluid) continue;
+      const double e = ctx.ps.p[i] - ctx.c.rho0 * ctx.c.gravity * (eta - ctx.ps.y[i]);
+      s += e * e; ++n;
+      if (ctx.scene.distance_to_solid(ctx.ps.x[i], ctx.ps.y[i]) <= band) { sw += e * e; ++nw; }
+    }
+    return {n ? std::sqrt(s / n) / scale : NAN, nw ? std::sqrt(sw / nw) / scale : NAN};
+  }
+  double max_speed_ = 0;
+};
+
+std::unique_ptr<Probe> make_hydrostatic(const ProbeSpec& s) { return std::make_unique<Hydrostatic>(s); }
+
+}  // namespace nappe

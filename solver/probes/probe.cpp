@@ -1,0 +1,32 @@
+#include "probes/probe.hpp"
+
+#include <stdexcept>
+
+#include "probes/probes.hpp"
+
+namespace nappe {
+
+std::unique_ptr<Probe> make_probe(const ProbeSpec& spec, const Case&) {
+  if (spec.type == "ellipse_axes") return make_ellipse_axes(spec);
+  if (spec.type == "hydrostatic") return make_hydrostatic(spec);
+  throw std::logic_error("probe type without a factory: " + spec.type);
+}
+
+bool interpolate_fluid(const ProbeContext& ctx, double x, double y, const std::vector<double>& field, double& out) {
+  double num = 0, den = 0;
+  with_kernel(ctx.sp.kernel, ctx.sp.h, [&](const auto& kern) {
+    ctx.grid.for_each_candidate(x, y, [&](std::uint32_t j) {
+      if (ctx.ps.kind[j] != Kind::fluid) return;
+      const double dx = x - ctx.ps.x[j], dy = y - ctx.ps.y[j], r2 = dx * dx + dy * dy;
+      if (r2 >= kern.support2) return;
+      const double wv = kern.w_r2(r2) * ctx.ps.m[j] / ctx.ps.rho[j];
+      num += field[j] * wv;
+      den += wv;
+    });
+  });
+  if (den <= 0) return false;
+  out = num / den;
+  return true;
+}
+
+}  // namespace nappe

@@ -1,0 +1,52 @@
+#pragma once
+// Probes read particles and write numbers; they never change the state (DESIGN).
+// Each probe has columns sampled at output times (probes.csv) and, at the end, metrics
+// (summary.json) and optionally files of its own.
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "geometry/scene.hpp"
+#include "io/case.hpp"
+#include "particles/neighbour_grid.hpp"
+#include "physics/tait_eos.hpp"
+#include "scheme.hpp"
+
+namespace nappe {
+
+using Metrics = std::map<std::string, double>;
+
+struct ProbeContext {
+  const Case& c;
+  const Scene& scene;
+  const Particles& ps;
+  const NeighbourGrid& grid;
+  const SchemeParams& sp;
+  const TaitEOS& eos;
+  double t = 0;
+  long step = 0;
+};
+
+class Probe {
+ public:
+  explicit Probe(ProbeSpec spec) : spec_(std::move(spec)) {}
+  virtual ~Probe() = default;
+  const std::string& name() const { return spec_.name; }
+  virtual std::vector<std::string> columns() const { return {}; }
+  virtual void sample(const ProbeContext&, std::vector<double>& /*row*/) {}
+  virtual void after_step(const ProbeContext&) {}  // cheap per-step observation
+  virtual void finish(const ProbeContext&, Metrics&) {}
+  virtual void write_files(const std::string& /*dir*/) const {}
+
+ protected:
+  ProbeSpec spec_;
+};
+
+std::unique_ptr<Probe> make_probe(const ProbeSpec& spec, const Case& c);
+
+// SPH interpolation of a field at a point from fluid particles (Shepard-normalised):
+// returns false where no fluid particle is within the support.
+bool interpolate_fluid(const ProbeContext& ctx, double x, double y, const std::vector<double>& field, double& out);
+
+}  // namespace nappe

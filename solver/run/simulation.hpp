@@ -1,0 +1,24 @@
+#pragma once
+// The time loop: neighbour grid -> rates -> integrator step -> guard -> probes and writers.
+#include <string>
+
+#include "io/case.hpp"
+
+namespace nappe {
+
+struct RunOptions {
+  std::string out_dir;
+  int threads = 0;           // 0: OpenMP's default
+  bool progress = true;      // progress line on stderr
+  bool strict = false;       // failed checks give exit code 3
+  double checkpoint_every = 0;  // simulated seconds between restart files (0: none)
+  bool resume = false;       // continue from out_dir/restart.bin
+};
+
+// Exit codes of `nappe run`.
+enum ExitCode { kOk = 0, kInternalError = 1, kBadInput = 2, kChecksFailed = 3, kBlewUp = 4, kInterrupted = 5 };
+
+// Runs the case, writes the run folder, returns an ExitCode.
+int run_case(const Case& c, const RunOptions& opt);
+
+}  // namespace nappe

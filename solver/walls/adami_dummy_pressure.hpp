@@ -1,0 +1,46 @@
+#pragma once
+// Wall pressure of Adami, Hu & Adams (2012) for dummy particles, as the paper's eqs. 9-10 use it:
+//   p_s = sum_a [p_a + rho_a g.(x_s - x_a)] W_sa V_a / sum_a W_sa V_a     (a: fluid neighbours of s)
+//   rho_s = inverse Tait of p_s;  no fluid neighbour: p_s = 0, rho_s = rho0.
+// Used by the `hybrid` (paper) and `dummy` (Adami et al. 2012) walls; runs before the pair loop
+// of every right-hand-side evaluation.
+#include <algorithm>
+
+#include "particles/neighbour_grid.hpp"
+#include "physics/tait_eos.hpp"
+#include "scheme.hpp"
+
+namespace nappe {
+
+template <class K>
+void adami_wall_pressure(Particles& ps, const NeighbourGrid& grid, const K& kern, const SchemeParams& sp,
+                         const TaitEOS& eos, const std::vector<double>& V) {
+  const std::size_t n = ps.size();
+  // Floor on the extrapolated pressure: keeps the inverse EOS defined (rho_s >= rho0 / 2).
+  const double p_floor = eos.tait_pressure(0.5 * eos.rho0);
+  const double* x = ps.x.data(); const double* y = ps.y.data();
+  const double* p = ps.p.data(); const double* rho = ps.rho.data();
+  const Kind* kind = ps.kind.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t s = 0; s < n; ++s) {
+    if (kind[s] == Kind::fluid) continue;
+    const double xs = x[s], ys = y[s], nxs = ps.nx[s], nys = ps.ny[s];
+    double num = 0.0, den = 0.0;
+    const auto rows = grid.stencil(xs, ys);
+    for (int k = 0; k < 3; ++k)
+      for (std::uint32_t a = rows.begin[k]; a < rows.end[k]; ++a) {
+        if (kind[a] != Kind::fluid) continue;
+        const double dx = x[a] - xs, dy = y[a] - ys, r2 = dx * dx + dy * dy;
+        if (r2 >= kern.support2) continue;
+        if (dx * nxs + dy * nys <= -sp.wall_gate) continue;  // fluid behind this surface
+        const double wv = kern.w_r2(r2) * V[a];
+        num += (p[a] + rho[a] * (sp.gx * (-dx) + sp.gy * (-dy))) * wv;
+        den += wv;
+      }
+    const double ps_ = den > 0.0 ? std::max(num / den, p_floor) : 0.0;
+    ps.p[s] = ps_;
+    ps.rho[s] = den > 0.0 ? eos.tait_density(ps_) : eos.rho0;
+  }
+}
+
+}  // namespace nappe
