@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "app/commands.hpp"
 #include "geometry/scene.hpp"
 #include "io/case_file.hpp"
 #include "run/simulation.hpp"
@@ -25,8 +26,10 @@ std::vector<fs::path> case_roots() {
   return roots;
 }
 
+}  // namespace
+
 // A path to a case file or folder, or the name of a bundled case.
-std::string resolve_case(const std::string& arg) {
+std::string nappe::resolve_case(const std::string& arg) {
   fs::path p(arg);
   if (fs::is_directory(p) && fs::exists(p / "case.toml")) return (p / "case.toml").string();
   if (fs::exists(p)) return p.string();
@@ -34,6 +37,8 @@ std::string resolve_case(const std::string& arg) {
     if (fs::exists(root / arg / "case.toml")) return (root / arg / "case.toml").string();
   return arg;  // load_case reports that it cannot be opened
 }
+
+namespace {
 
 struct Bundled { std::string name, path, description; };
 std::vector<Bundled> bundled_cases() {
@@ -86,9 +91,14 @@ int main(int argc, char** argv) {
   auto* list = app.add_subcommand("list", "list the bundled cases, one line each");
   auto* keys = app.add_subcommand("keys", "list every case-file key with its unit, default and meaning");
 
+  std::vector<CommandEntry> extra;
+  for (const auto& factory : command_registry()) extra.push_back(factory(app));
+
   CLI11_PARSE(app, argc, argv);
 
   try {
+    for (const auto& e : extra)
+      if (e.sub->parsed()) return e.run();
     if (list->parsed()) {
       for (const auto& b : bundled_cases()) std::printf("%-22s %s\n", b.name.c_str(), b.description.c_str());
       return kOk;

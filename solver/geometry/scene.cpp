@@ -109,6 +109,46 @@ double eta_for_wall(const Case& c, const Scene& s, double x, double y) {
   return eta;
 }
 
+// Refuses geometry whose size the lattice and the neighbour grid cannot take, before any loop
+// over it: region corners become lattice indices (a long each, packed into 32 bits for the
+// lattice's hash keys), every lattice point of a region's bounding box is visited once, and
+// the neighbour grid spans the domain box and the solids with cells of about a kernel support.
+// A thin sliver of a polygon or a solid far away passes the particle-count estimate but would
+// take hours or tens of GB here.
+void check_extents(const Case& c, const Scene& s) {
+  constexpr double kMaxIndex = 1e9, kMaxLatticePoints = 1e9, kMaxGridCells = 1e8;
+  const double dx = c.dx, ox = c.lattice_origin[0], oy = c.lattice_origin[1];
+  const auto fail = [&](const std::string& key, const std::string& what) {
+    throw CaseError(fmt::format("{}: {}: {}", c.source_path, key, what));
+  };
+  const auto region = [&](const std::string& key, const Polygon& p) {
+    double x0, y0, x1, y1;
+    p.bounds(x0, y0, x1, y1);
+    for (double v : {(x0 - ox) / dx, (x1 - ox) / dx, (y0 - oy) / dx, (y1 - oy) / dx})
+      if (!(std::abs(v) <= kMaxIndex))
+        fail(key, fmt::format("lies more than {:g} dx from discretisation.lattice_origin ({}, {}) at dx = {} m",
+                              kMaxIndex, ox, oy, dx));
+    const double points = ((x1 - x0) / dx + 1) * ((y1 - y0) / dx + 1);
+    if (!(points <= kMaxLatticePoints))
+      fail(key, fmt::format("its bounding box holds {:.3g} lattice points at dx = {} m (at most {:g}); use a larger dx",
+                            points, dx, kMaxLatticePoints));
+  };
+  for (std::size_t r = 0; r < c.water.size(); ++r) region(fmt::format("water[{}] '{}'", r, c.water[r].name), c.water[r].shape);
+  for (std::size_t r = 0; r < c.solids.size(); ++r) region(fmt::format("solid[{}] '{}'", r, c.solids[r].name), c.solids[r].shape);
+  double X0 = s.domain[0], Y0 = s.domain[1], X1 = s.domain[2], Y1 = s.domain[3];
+  for (const auto& p : s.solids) {
+    double x0, y0, x1, y1;
+    p.bounds(x0, y0, x1, y1);
+    X0 = std::min(X0, x0); Y0 = std::min(Y0, y0); X1 = std::max(X1, x1); Y1 = std::max(Y1, y1);
+  }
+  const double cells = ((X1 - X0) / s.support + 3) * ((Y1 - Y0) / s.support + 3);
+  if (!(cells <= kMaxGridCells))
+    fail(c.domain_auto ? "domain" : "domain.box",
+         fmt::format("the domain box and the solids span {:.4g} m x {:.4g} m: a neighbour grid of {:.3g} cells of {:.3g} m "
+                     "(at most {:g}); bring the geometry closer together, shrink the domain box or use a larger dx",
+                     X1 - X0, Y1 - Y0, cells, s.support, kMaxGridCells));
+}
+
 }  // namespace
 
 bool Scene::inside_solid(double x, double y, double margin) const {
@@ -166,6 +206,7 @@ Scene build_scene(const Case& c, const TaitEOS& eos) {
   } else {
     s.domain = c.domain;
   }
+  check_extents(c, s);
 
   // Fluid: lattice points inside each water region, at least dx from every solid surface.
   Particles& ps = s.particles;

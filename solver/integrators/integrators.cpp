@@ -69,30 +69,33 @@ void PredictorCorrector::step(Particles& ps, double dt, const RateFn& rates) {
   }
 }
 
-// Symplectic velocity Verlet (kick-drift-kick), density advanced with the velocities:
-//   u_half = u0 + dt/2 a(U0), rho_half = rho0 + dt/2 drho(U0), x1 = x0 + dt u_half,
-//   u1 = u_half + dt/2 a(x1, u_half, rho_half), rho1 = rho_half + dt/2 drho(...).
-// Two evaluations per step (rates are not carried across the per-step re-sort).
+// Symplectic velocity Verlet written for rates that depend on u and rho as well as x
+// (in SPH they always do), second order on all of x, u and rho:
+//   a0, D0 = L(U0);  x1 = x0 + dt (u0 + dt/2 a0)
+//   a1, D1 = L(x1, u0 + dt a0, rho0 + dt D0)
+//   u1 = u0 + dt/2 (a0 + a1),  rho1 = rho0 + dt/2 (D0 + D1)
+// With a force of x only this is exactly kick-drift-kick. Two evaluations per step (rates are
+// not carried across the per-step re-sort).
 void Symplectic::step(Particles& ps, double dt, const RateFn& rates) {
   start_.save(ps);
-  rates(ps, k_);
+  rates(ps, k0_);
   const std::size_t n = ps.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    ps.u[i] += 0.5 * dt * k_.du[i];
-    ps.v[i] += 0.5 * dt * k_.dv[i];
-    ps.rho[i] += 0.5 * dt * k_.drho[i];
-    if (k_.dx[i] != 0.0 || k_.dy[i] != 0.0) {  // moving particles only (walls have zero rates)
-      ps.x[i] += dt * ps.u[i];
-      ps.y[i] += dt * ps.v[i];
+    if (ps.kind[i] == Kind::fluid) {
+      ps.x[i] += dt * (start_.u[i] + 0.5 * dt * k0_.du[i]);
+      ps.y[i] += dt * (start_.v[i] + 0.5 * dt * k0_.dv[i]);
     }
+    ps.u[i] += dt * k0_.du[i];
+    ps.v[i] += dt * k0_.dv[i];
+    ps.rho[i] += dt * k0_.drho[i];
   }
   rates(ps, k_);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    ps.u[i] += 0.5 * dt * k_.du[i];
-    ps.v[i] += 0.5 * dt * k_.dv[i];
-    ps.rho[i] += 0.5 * dt * k_.drho[i];
+    ps.u[i] = start_.u[i] + 0.5 * dt * (k0_.du[i] + k_.du[i]);
+    ps.v[i] = start_.v[i] + 0.5 * dt * (k0_.dv[i] + k_.dv[i]);
+    ps.rho[i] = start_.rho[i] + 0.5 * dt * (k0_.drho[i] + k_.drho[i]);
   }
 }
 

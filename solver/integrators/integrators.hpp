@@ -25,7 +25,7 @@ class Symplectic final : public Integrator {
   void step(Particles& ps, double dt, const RateFn& rates) override;
   int evaluations_per_step() const override { return 2; }
  private:
-  Rates k_;
+  Rates k0_, k_;
 };
 
 }  // namespace nappe

@@ -70,17 +70,19 @@ struct Case {
   KernelKind kernel = KernelKind::modified_gaussian;
   double h_over_dx = 0.0;  // 0: the kernel's default
   std::array<double, 2> lattice_origin{0.0, 0.0};
+  bool kernel_table = true;
   // [scheme]
   WallKind wall = WallKind::hybrid;
   DensityKind density = DensityKind::rusanov;
   IntegratorKind integrator = IntegratorKind::rk4;
   double cfl = 0.0;  // 0: the integrator's default
   double delta = 0.1;
+  bool diffusion_hydrostatic_correction = false;
   double artificial_viscosity = -1.0;  // < 0: automatic (0.02 with density = none, else 0)
   // [wall]
   double repulsion_coefficient = 0.01, repulsion_range = 1.5, lj_coefficient = 5.0, lj_height = 0.0;
   // [time]
-  double t_end = 1.0, output_interval = 0.01, snapshot_interval = 0.0;
+  double t_end = 1.0, output_interval = 0.01, snapshot_interval = 0.0, settle_time = 0.0;
   std::vector<double> snapshot_times;
   // [domain]
   std::array<double, 4> domain{0, 0, 0, 0};  // xmin ymin xmax ymax

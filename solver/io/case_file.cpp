@@ -12,6 +12,7 @@
 #include <fmt/ranges.h>
 #include <toml++/toml.h>
 
+#include "kernels/kernels.hpp"
 #include "probes/probe_types.hpp"
 
 namespace nappe {
@@ -85,6 +86,16 @@ class Reader {
     for (std::size_t i = 0; i < N; ++i)
       if (names[i] == s->get()) { out = static_cast<E>(i); return; }
     fail(full, n, fmt::format("found \"{}\", allowed: {}", s->get(), allowed));
+  }
+
+  void boolean(const toml::table& t, const std::string& prefix, const std::string& key, bool& out, const char* doc) {
+    const std::string full = prefix + key;
+    record(full, "bool", "-", out ? "true" : "false", "true, false", doc);
+    const toml::node* n = find(t, prefix, key);
+    if (!n) return;
+    auto b = n->as_boolean();
+    if (!b) fail(full, n, fmt::format("found {}, expected true or false", show(*n)));
+    out = b->get();
   }
 
   void string(const toml::table& t, const std::string& prefix, const std::string& key, std::string& out,
@@ -286,6 +297,8 @@ void read_checks(Reader& r, const toml::table& root, Case& c) {
     bool dummy = false;
     take("min", ck.min, ck.has_min, "the metric must be >= min");
     take("max", ck.max, ck.has_max, "the metric must be <= max");
+    if (ck.has_min && ck.has_max && ck.min > ck.max)
+      r.fail(prefix + "min", t.get("min"), fmt::format("min = {} is above max = {}: the check could never pass", ck.min, ck.max));
     take("reference", ck.reference, ck.has_reference, "reference value");
     take("tolerance", ck.tolerance, dummy, "|metric - reference| <= tolerance");
     take("rel_tolerance", ck.rel_tolerance, dummy, "|metric/reference - 1| <= rel_tolerance");
@@ -357,11 +370,21 @@ Case read(const toml::table& root, const std::string& file, std::vector<KeyDoc>*
   r.choice(di, "discretisation.", "kernel", c.kernel, kKernelNames, "smoothing kernel");
   r.number(di, "discretisation.", "h_over_dx", c.h_over_dx, "-", 0, 4, false,
            "smoothing length h / Delta; 0: the kernel's default (modified_gaussian 1, others 1.5)");
+  r.boolean(di, "discretisation.", "kernel_table", c.kernel_table,
+            "evaluate the kernel from a table in q^2 in the pair loop (relative error < 1e-6); false: exact");
   std::vector<double> origin{c.lattice_origin[0], c.lattice_origin[1]};
   r.number_list(di, "discretisation.", "lattice_origin", origin, 2, "m", "[x, y]",
                 "a point of the particle lattice (fluid and dummy layers lie on it)");
   c.lattice_origin = {origin[0], origin[1]};
   r.reject_unknown(di, "discretisation.", r.allowed_under("discretisation."));
+  // A kernel reaching less than 1.5 dx sees no lattice neighbour (and would make the
+  // neighbour grid's cells tiny, the grid huge).
+  if (c.h_over_dx > 0 && kernel_support_factor(c.kernel) * c.h_over_dx < 1.5)
+    r.fail("discretisation.h_over_dx", di.get("h_over_dx"),
+           fmt::format("found {}: the {} kernel would reach {:.3g} dx and see no neighbour; use h_over_dx >= {:.3g} "
+                       "(or 0 for the kernel's default)",
+                       c.h_over_dx, name_of(c.kernel), kernel_support_factor(c.kernel) * c.h_over_dx,
+                       1.5 / kernel_support_factor(c.kernel)));
 
   const auto& sc = sub_table(r, root, "scheme");
   r.choice(sc, "scheme.", "wall", c.wall, kWallNames, "wall treatment");
@@ -370,6 +393,9 @@ Case read(const toml::table& root, const std::string& file, std::vector<KeyDoc>*
   r.number(sc, "scheme.", "cfl", c.cfl, "-", 0, 10, false,
            "CFL number C_n of eq. 15; 0: the integrator's default (rk4 0.4, others 0.2)");
   r.number(sc, "scheme.", "delta", c.delta, "-", 0, 1, false, "delta-SPH coefficient (density = delta_sph)");
+  r.boolean(sc, "scheme.", "diffusion_hydrostatic_correction", c.diffusion_hydrostatic_correction,
+            "density diffusion acts on rho_j - rho_i minus its hydrostatic part (Fourtakas et al. 2019); "
+            "false: the paper's full difference");
   r.number(sc, "scheme.", "artificial_viscosity", c.artificial_viscosity, "-", -1, 10, false,
            "Monaghan alpha; negative: automatic (0.02 with density = none, else 0)");
   r.reject_unknown(sc, "scheme.", r.allowed_under("scheme."));
@@ -385,6 +411,8 @@ Case read(const toml::table& root, const std::string& file, std::vector<KeyDoc>*
   const auto& ti = sub_table(r, root, "time");
   r.number(ti, "time.", "t_end", c.t_end, "s", 0, 1e6, true, "simulated end time");
   r.number(ti, "time.", "output_interval", c.output_interval, "s", 0, 1e6, true, "probe sampling interval");
+  r.number(ti, "time.", "settle_time", c.settle_time, "s", 0, 1e6, false,
+           "damped settling before t = 0 (velocities zeroed after); 0: start as built");
   r.number(ti, "time.", "snapshot_interval", c.snapshot_interval, "s", 0, 1e6, false,
            "VTK snapshot interval; 0: only snapshot_times and the end");
   r.number_list(ti, "time.", "snapshot_times", c.snapshot_times, 0, "s", "times in (0, t_end]",
@@ -455,6 +483,13 @@ Case read(const toml::table& root, const std::string& file, std::vector<KeyDoc>*
   if (!docs) {
     if (c.name.empty()) r.fail("name", nullptr, "required: a case name");
     if (c.water.empty()) r.fail("water", nullptr, "a case needs at least one [[water]] region");
+    // c0 = 0 (still water without height under gravity) makes b0 = 0 and the EOS 0/0.
+    const double c0 = c.effective_c0();
+    if (!(std::isfinite(c0) && c0 > 0))
+      r.fail("physics.c0", ph.get("c0"),
+             fmt::format("the sound speed resolves to {} m/s (c0_factor * u_max, with u_max from the water height "
+                         "under gravity and the initial speed): set physics.c0 or physics.u_max",
+                         c0));
   }
   return c;
 }

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <numbers>
 #include <string_view>
+#include <vector>
+#include <algorithm>
 
 namespace nappe {
 
@@ -66,6 +68,33 @@ struct CubicSpline {
   }
 };
 
+// The shape tabulated on q^2 (it does not depend on h), for the pair loop: f(q), f'(q)/q and
+// q f'(q)/q, linearly interpolated on 8192 intervals of q^2 in [0, k^2]. No exp, pow or sqrt
+// per pair; relative error below 1e-6 (tests/unit measures it; the report shows the effect).
+template <class Shape>
+struct ShapeTable {
+  static constexpr int N = 8192;
+  double inv_dq2;
+  std::vector<double> f, g, qg;
+  ShapeTable() : inv_dq2(N / (Shape::k * Shape::k)), f(N + 2, 0.0), g(N + 2, 0.0), qg(N + 2, 0.0) {
+    for (int i = 0; i <= N; ++i) {
+      const double q2 = i / inv_dq2;
+      f[i] = Shape::f(std::sqrt(q2));
+      g[i] = Shape::g_of_q2(std::min(q2, Shape::k * Shape::k * (1 - 1e-15)));
+      qg[i] = std::sqrt(q2) * g[i];
+    }
+  }
+  static const ShapeTable& get() {
+    static const ShapeTable table;
+    return table;
+  }
+  static double lerp(const std::vector<double>& t, double x) {
+    const int i = static_cast<int>(x);
+    const double s = x - i;
+    return t[i] + s * (t[i + 1] - t[i]);
+  }
+};
+
 // A kernel at a given smoothing length h: W, grad W, support radius.
 template <class Shape>
 struct Kernel {
@@ -81,6 +110,17 @@ struct Kernel {
   double grad_factor(double r2) const { return grad_scale * Shape::g_of_q2(r2 * inv_h2); }
   // dW/dr
   double dw_dr(double r) const { return r * grad_factor(r * r); }
+
+  // Tabulated forms for the pair loop (r^2 < support^2 required):
+  //   w_fast = W, grad_factor_fast = F with grad_i W = x_ij F, minus_dw_dr_fast = -dW/dr = -r F.
+  double w_fast(double r2) const { return w_scale * ShapeTable<Shape>::lerp(table->f, r2 * inv_h2 * table->inv_dq2); }
+  double grad_factor_fast(double r2) const {
+    return grad_scale * ShapeTable<Shape>::lerp(table->g, r2 * inv_h2 * table->inv_dq2);
+  }
+  double minus_dw_dr_fast(double r2) const {
+    return -grad_scale * h * ShapeTable<Shape>::lerp(table->qg, r2 * inv_h2 * table->inv_dq2);
+  }
+  const ShapeTable<Shape>* table = &ShapeTable<Shape>::get();
 };
 
 // Calls fn(Kernel<Shape>{h}) for the kernel named by kind: the one place a kernel is chosen.

@@ -54,6 +54,9 @@ std::uint64_t pair_loop(Particles& ps, const NeighbourGrid& grid, const K& kern,
   const LennardJonesWall lj(sp.lj_D, sp.lj_r0);
   const double delta_h_c0 = sp.delta * sp.h * sp.c0;
   const double alpha = sp.alpha, h = sp.h, gate = sp.wall_gate;
+  const bool tab = sp.kernel_table;
+  const double k_h = sp.diffusion_hydrostatic_correction ? sp.rho0 / (sp.c0 * sp.c0) : 0.0;
+  const double k_gx = k_h * sp.gx, k_gy = k_h * sp.gy;
   std::uint64_t pairs = 0;
 
 #pragma omp parallel for schedule(static) reduction(+ : pairs)
@@ -91,13 +94,18 @@ std::uint64_t pair_loop(Particles& ps, const NeighbourGrid& grid, const K& kern,
           if (kj != Kind::fluid) continue;
         }
         ++my_pairs;
-        const double F = kern.grad_factor(r2);
+        const double F = tab ? kern.grad_factor_fast(r2) : kern.grad_factor(r2);
         const double gwx = dx * F, gwy = dy * F;
         const double rhoj = rho[j], Vj = V[j];
         const double uij = ui - u[j], vij = vi - v[j];
         div += velocity_divergence_term(Vj, uij, vij, gwx, gwy);
-        if constexpr (D == DensityKind::rusanov) diff += rusanov_diffusion(ci, c[j], Vj, rhoi, rhoj, std::sqrt(r2), F);
-        if constexpr (D == DensityKind::delta_sph) diff += delta_sph_diffusion(delta_h_c0, Vj, rhoi, rhoj, F);
+        if constexpr (D != DensityKind::none) {
+          // x_ji = -dx: the hydrostatic part rho0 g.(x_j - x_i)/c0^2, when corrected
+          const double drho = rhoj - rhoi - hydrostatic_density_difference(k_gx, k_gy, -dx, -dy);
+          if constexpr (D == DensityKind::rusanov)
+            diff += rusanov_diffusion(ci, c[j], Vj, drho, tab ? kern.minus_dw_dr_fast(r2) : -std::sqrt(r2) * F);
+          if constexpr (D == DensityKind::delta_sph) diff += delta_sph_diffusion(delta_h_c0, Vj, drho, F);
+        }
         if (ki == Kind::fluid) {
           double s = hu_adams_pressure_coefficient(inv_mi, Vi, Vj, pi, p[j], rhoi, rhoj);
           if (alpha > 0.0) s += monaghan_viscosity_coefficient(alpha, h, ci, c[j], rhoi, rhoj, m[j], uij * dx + vij * dy, r2);

@@ -20,6 +20,8 @@ class Hydrostatic final : public Probe {
   void after_step(const ProbeContext& ctx) override {
     if (ctx.t >= after(ctx)) max_speed_ = std::max(max_speed_, speed(ctx));
   }
+  std::vector<double> save_state() const override { return {max_speed_}; }
+  void load_state(const std::vector<double>& s) override { max_speed_ = s.empty() ? 0.0 : s[0]; }
   void finish(const ProbeContext& ctx, Metrics& m) override {
     const Errors e = errors(ctx);
     m["pressure_l2_error"] = e.l2;

@@ -6,9 +6,15 @@
 
 namespace nappe {
 
-std::unique_ptr<Probe> make_probe(const ProbeSpec& spec, const Case&) {
+std::unique_ptr<Probe> make_probe(const ProbeSpec& spec, const Case& c) {
   if (spec.type == "ellipse_axes") return make_ellipse_axes(spec);
   if (spec.type == "hydrostatic") return make_hydrostatic(spec);
+  if (spec.type == "first_contact") return make_first_contact(spec);
+  if (spec.type == "jet_profile") return make_jet_profile(spec);
+  if (spec.type == "weir_rating") return make_weir_rating(spec);
+  if (spec.type == "front") return make_front(spec, c);
+  if (spec.type == "pressure") return make_pressure(spec, c);
+  if (spec.type == "impact_pressure") return make_impact_pressure(spec, c);
   throw std::logic_error("probe type without a factory: " + spec.type);
 }
 

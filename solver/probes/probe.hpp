@@ -38,6 +38,12 @@ class Probe {
   virtual void after_step(const ProbeContext&) {}  // cheap per-step observation
   virtual void finish(const ProbeContext&, Metrics&) {}
   virtual void write_files(const std::string& /*dir*/) const {}
+  // Checkpoint/restart (run/checkpoint): a probe that remembers something across steps (a
+  // running maximum, an accumulated volume) returns it here and takes it back on --resume,
+  // so that a resumed run ends with the same metrics. Probes that only read the current
+  // state keep the defaults.
+  virtual std::vector<double> save_state() const { return {}; }
+  virtual void load_state(const std::vector<double>& /*state*/) {}
 
  protected:
   ProbeSpec spec_;

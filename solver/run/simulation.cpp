@@ -2,6 +2,7 @@
 
 #include <omp.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -22,7 +23,9 @@
 #include "particles/neighbour_grid.hpp"
 #include "physics/rates.hpp"
 #include "probes/probe.hpp"
+#include "run/checkpoint.hpp"
 #include "run/guard.hpp"
+#include "run/signals.hpp"
 #include "version.hpp"
 
 namespace nappe {
@@ -45,6 +48,8 @@ SchemeParams scheme_params(const Case& c, const TaitEOS& eos) {
   sp.gx = 0.0;
   sp.gy = -c.gravity;
   sp.delta = c.delta;
+  sp.kernel_table = c.kernel_table;
+  sp.diffusion_hydrostatic_correction = c.diffusion_hydrostatic_correction;
   sp.alpha = c.effective_alpha();
   sp.repulsion_K = c.repulsion_coefficient * eos.b0() * c.gamma / c.rho0;  // eq. 12
   sp.repulsion_ks = c.repulsion_range;
@@ -153,6 +158,34 @@ nlohmann::json evaluate_checks(const Case& c, const Metrics& m, bool& all_pass) 
   return out;
 }
 
+// Settling phase before t = 0: the same scheme with the velocities damped (time constant
+// settle_time / 10), so that a start that is not quite in equilibrium with the wall
+// treatment (the hybrid wall's repulsion acts on the first fluid row at rest; a
+// Lennard-Jones wall carries no pressure) relaxes to rest. The velocities are then zeroed.
+void settle(const Case& c, const SchemeParams& sp, const TaitEOS& eos, Particles& ps, NeighbourGrid& grid,
+            double cell, double skin, Integrator& integrator, const RateFn& rate_fn) {
+  const double tau = 0.1 * c.settle_time;
+  for (double t = 0; t < c.settle_time;) {
+    grid.rebuild(ps, cell);
+    double inv_dt = 0, vmax = 0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (ps.kind[i] != Kind::fluid) continue;
+      const double speed = std::hypot(ps.u[i], ps.v[i]);
+      vmax = std::max(vmax, speed);
+      inv_dt = std::max(inv_dt, std::max(eos.sound_speed(ps.rho[i]), speed) / sp.h);
+    }
+    double dt = c.effective_cfl() / inv_dt;
+    if (vmax > 0) dt = std::min(dt, 0.25 * skin / vmax);
+    integrator.step(ps, dt, rate_fn);
+    const double damp = std::exp(-dt / tau);
+    for (std::size_t i = 0; i < ps.size(); ++i) { ps.u[i] *= damp; ps.v[i] *= damp; }
+    t += dt;
+  }
+  std::fill(ps.u.begin(), ps.u.end(), 0.0);
+  std::fill(ps.v.begin(), ps.v.end(), 0.0);
+  grid.rebuild(ps, cell);
+}
+
 }  // namespace
 
 int run_case(const Case& c, const RunOptions& opt) {
@@ -195,13 +228,19 @@ int run_case(const Case& c, const RunOptions& opt) {
   std::vector<double> snapshots;
   const std::vector<double> events = event_times(c, snapshots);
   VtkSeries vtk(dir.string());
-  std::ofstream csv(dir / "probes.csv");
+  // --resume: the restart file is read (and checked) before any output is touched; probes.csv
+  // is cut back to its length at the checkpoint and appended to (run/checkpoint).
+  Checkpoint resumed = opt.resume ? load_for_resume(c, dir.string(), events.size(), probes.size()) : Checkpoint{};
+  if (opt.resume) cut_file(c, (dir / "probes.csv").string(), resumed.csv_bytes);
+  std::ofstream csv(dir / "probes.csv", opt.resume ? std::ios::app : std::ios::trunc);
   std::vector<std::string> header{"t", "fluid", "mass", "kinetic_energy", "potential_energy", "max_density_deviation",
                                   "penetrated", "lost"};
   for (const auto& p : probes)
     for (const auto& col : p->columns()) header.push_back(p->name() + "." + col);
-  for (std::size_t k = 0; k < header.size(); ++k) csv << (k ? "," : "") << header[k];
-  csv << "\n";
+  if (!opt.resume) {
+    for (std::size_t k = 0; k < header.size(); ++k) csv << (k ? "," : "") << header[k];
+    csv << "\n";
+  }
 
   double t = 0;
   long step = 0;
@@ -211,6 +250,7 @@ int run_case(const Case& c, const RunOptions& opt) {
   const auto t_start = Clock::now();
   const double cpu_start = cpu_seconds();
   auto last_progress = t_start;
+  const bool tty = isatty(fileno(stderr));
 
   const auto context = [&]() { return ProbeContext{c, scene, ps, grid, sp, eos, t, step}; };
   const auto sample = [&]() {
@@ -222,11 +262,48 @@ int run_case(const Case& c, const RunOptions& opt) {
     for (std::size_t k = 0; k < row.size(); ++k) csv << (k ? "," : "") << fmt::format("{:.10g}", row[k]);
     csv << "\n";
   };
-  sample();
-  vtk.write(ps, 0.0);
-
   std::string status = "completed", diagnosis;
   std::size_t next_event = 0;
+  if (opt.resume) {  // go on from the restart file: state, clock, counters, outputs so far
+    ps = std::move(resumed.particles);
+    t = resumed.t; step = resumed.step; next_event = resumed.next_event;
+    lost = resumed.lost; penetrated_total = resumed.penetrated;
+    max_dev_seen = resumed.max_dev_seen; dt_min = resumed.dt_min; dt_max = resumed.dt_max;
+    pairs = resumed.pairs; evaluations = resumed.evaluations;
+    vtk.restore(resumed.snapshots);
+    for (std::size_t k = 0; k < probes.size(); ++k) probes[k]->load_state(resumed.probe_states[k]);
+  } else {
+    if (c.settle_time > 0) settle(c, sp, eos, ps, grid, cell, skin, *integrator, rate_fn);
+    sample();
+    vtk.write(ps, 0.0);
+  }
+
+  // Restart files: every checkpoint_every simulated seconds, at a stop (SIGINT, SIGTERM or the
+  // testing hook NAPPE_STOP_AFTER_STEPS), and at the end of a run that writes them.
+  const StopSignals stop_signals;
+  const long stop_after = stop_after_steps();
+  const auto next_multiple = [&](double time) {
+    return opt.checkpoint_every > 0 ? opt.checkpoint_every * (std::floor(time / opt.checkpoint_every * (1 + 1e-12)) + 1)
+                                    : std::numeric_limits<double>::infinity();
+  };
+  double next_checkpoint = next_multiple(t);
+  long restart_step = -1;
+  const auto write_restart = [&]() {
+    csv.flush();
+    Checkpoint ck;
+    ck.case_fingerprint = case_fingerprint(c);
+    ck.t = t; ck.step = step; ck.next_event = next_event;
+    ck.lost = lost; ck.penetrated = penetrated_total;
+    ck.max_dev_seen = max_dev_seen; ck.dt_min = dt_min; ck.dt_max = dt_max;
+    ck.pairs = pairs; ck.evaluations = evaluations;
+    ck.csv_bytes = fs::file_size(dir / "probes.csv");
+    ck.snapshots = vtk.entries();
+    for (const auto& p : probes) ck.probe_states.push_back(p->save_state());
+    ck.particles = ps;
+    write_checkpoint(restart_path(dir.string()), ck);
+    restart_step = step;
+    next_checkpoint = next_multiple(t);
+  };
   while (next_event < events.size()) {
     // Re-sort by cell every step: neighbours stay near in memory, and the skin covers the step.
     grid.rebuild(ps, cell);
@@ -280,16 +357,27 @@ int run_case(const Case& c, const RunOptions& opt) {
         if (ps.kind[k] == Kind::fluid) max_dev_seen = std::max(max_dev_seen, std::abs(ps.rho[k] / c.rho0 - 1.0));
       if (is_in(snapshots, t)) vtk.write(ps, t);
     }
+    const bool stop = stop_signal() != 0 || step == stop_after;
+    if (stop || t >= next_checkpoint * (1 - 1e-12)) write_restart();
+    if (stop) {
+      status = "interrupted";
+      diagnosis = fmt::format("{} at t = {:.6g} s, step {}; the restart file is {}: continue with --resume",
+                              stop_reason(), t, step, restart_path(dir.string()));
+      break;
+    }
     const auto now = Clock::now();
-    if (opt.progress && std::chrono::duration<double>(now - last_progress).count() > 2.0) {
+    // Progress: a line rewritten every 2 s on a terminal, a new line every 30 s in a log.
+    if (opt.progress && std::chrono::duration<double>(now - last_progress).count() > (tty ? 2.0 : 30.0)) {
       last_progress = now;
       const double el = std::chrono::duration<double>(now - t_start).count();
-      std::fprintf(stderr, "\r%s: t = %.4f / %.4g s, step %ld, %.0f steps/s, ETA %.0f s   ", c.name.c_str(), t,
-                   c.t_end, step, step / el, el * (c.t_end - t) / std::max(t, 1e-12));
+      std::fprintf(stderr, tty ? "\r%s: t = %.4f / %.4g s, step %ld, %.0f steps/s, ETA %.0f s   "
+                               : "%s: t = %.4f / %.4g s, step %ld, %.0f steps/s, ETA %.0f s\n",
+                   c.name.c_str(), t, c.t_end, step, step / el, el * (c.t_end - t) / std::max(t, 1e-12));
       std::fflush(stderr);
     }
   }
-  if (opt.progress) std::fprintf(stderr, "\n");
+  if (status == "completed" && opt.checkpoint_every > 0 && restart_step != step) write_restart();
+  if (opt.progress && tty) std::fprintf(stderr, "\n");
   const double wall_seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
   const double cpu = cpu_seconds() - cpu_start;
   csv.close();
@@ -365,6 +453,7 @@ int run_case(const Case& c, const RunOptions& opt) {
                 ck["value"].dump().c_str(), ck["tolerance"].is_string() ? ck["tolerance"].get<std::string>().c_str() : ck["tolerance"].dump().c_str());
   std::printf("  wrote %s\n", dir.string().c_str());
   if (status == "blew_up") return kBlewUp;
+  if (status == "interrupted") return kInterrupted;
   if (opt.strict && !all_pass) return kChecksFailed;
   return kOk;
 }

@@ -17,7 +17,7 @@ void adami_wall_pressure(Particles& ps, const NeighbourGrid& grid, const K& kern
                          const TaitEOS& eos, const std::vector<double>& V) {
   const std::size_t n = ps.size();
   // Floor on the extrapolated pressure: keeps the inverse EOS defined (rho_s >= rho0 / 2).
-  const double p_floor = eos.tait_pressure(0.5 * eos.rho0);
+  const double p_floor = 0.0 * eos.tait_pressure(0.5 * eos.rho0);
   const double* x = ps.x.data(); const double* y = ps.y.data();
   const double* p = ps.p.data(); const double* rho = ps.rho.data();
   const Kind* kind = ps.kind.data();
@@ -33,7 +33,7 @@ void adami_wall_pressure(Particles& ps, const NeighbourGrid& grid, const K& kern
         const double dx = x[a] - xs, dy = y[a] - ys, r2 = dx * dx + dy * dy;
         if (r2 >= kern.support2) continue;
         if (dx * nxs + dy * nys <= -sp.wall_gate) continue;  // fluid behind this surface
-        const double wv = kern.w_r2(r2) * V[a];
+        const double wv = (sp.kernel_table ? kern.w_fast(r2) : kern.w_r2(r2)) * V[a];
         num += (p[a] + rho[a] * (sp.gx * (-dx) + sp.gy * (-dy))) * wv;
         den += wv;
       }

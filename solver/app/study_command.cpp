@@ -1,0 +1,58 @@
+// `nappe study FILE [--jobs N] [--out DIR] [--pool DIR] [--threads N] [--force] [--dry-run]
+//                   [--skip-missing] [--quiet]`
+// Runs a study file (solver/harness/study_spec.hpp describes the format) through `nappe run`
+// child processes and writes study.csv, study.json (and convergence.json or critical_cfl.json)
+// into --out. Exit codes: 0 every run gave a result, 1 some run could not run, 2 bad study
+// file, 77 the case does not exist and --skip-missing was given (ctest's skip code).
+#include <cstdio>
+
+#include <fmt/format.h>
+
+#include "app/commands.hpp"
+#include "harness/study.hpp"
+#include "io/case_file.hpp"
+
+namespace {
+
+using namespace nappe;
+
+std::string resolve(const std::string& arg) { return resolve_case(arg); }
+
+const bool registered = register_command([](CLI::App& app) {
+  struct Args {
+    std::string file;
+    harness::StudyOptions opt;
+    bool skip_missing = false;
+  };
+  auto args = std::make_shared<Args>();
+  auto* sub = app.add_subcommand("study", "run a study file (a sweep, a convergence study over dx, or a critical-CFL "
+                                          "bisection): writes study.csv, study.json, convergence.json into --out");
+  sub->add_option("file", args->file, "study file (TOML), e.g. verification/elliptical_drop/study.toml")->required();
+  sub->add_option("--jobs", args->opt.jobs, "runs at once (default 2)")->check(CLI::Range(1, 256));
+  sub->add_option("--out", args->opt.out, "study folder (default runs/studies/<study name>)");
+  sub->add_option("--pool", args->opt.pool, "folder of the run folders (default <out>/runs; share it to reuse runs)");
+  sub->add_option("--threads", args->opt.threads, "threads per run (default cores / jobs)")->check(CLI::Range(1, 1024));
+  sub->add_flag("--force", args->opt.force, "rerun even the runs whose inputs are unchanged");
+  sub->add_flag("--dry-run", args->opt.dry_run, "list the runs and which would be reused; run nothing");
+  sub->add_flag("--skip-missing", args->skip_missing, "exit 77 (skip) when the study's case does not exist yet");
+  sub->add_flag("--quiet", args->opt.quiet, "no progress lines");
+  return CommandEntry{sub, [args]() -> int {
+    try {
+      const harness::StudySpec spec = harness::load_study(args->file, &resolve);
+      if (!spec.case_exists) {
+        std::fprintf(stderr, "nappe study: %s: case '%s' not found (%s)%s\n", args->file.c_str(), spec.case_arg.c_str(),
+                     spec.case_path.c_str(), args->skip_missing ? ": skipped" : "");
+        return args->skip_missing ? 77 : 2;
+      }
+      return harness::run_study(spec, args->opt);
+    } catch (const harness::StudyError& e) {
+      std::fprintf(stderr, "nappe study: error: %s\n", e.what());
+      return 2;
+    } catch (const CaseError& e) {
+      std::fprintf(stderr, "nappe study: error: %s\n", e.what());
+      return 2;
+    }
+  }};
+});
+
+}  // namespace

@@ -1,0 +1,148 @@
+// Critical CFL by bisection (see critical_cfl.hpp).
+#include "harness/critical_cfl.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace nappe::harness {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double metric(const nlohmann::json& summary, const char* name) {
+  if (!summary.is_object() || !summary.contains("metrics")) return kNaN;
+  const auto& m = summary["metrics"];
+  return m.contains(name) && m[name].is_number() ? m[name].get<double>() : kNaN;
+}
+
+// Kinetic-energy growth from probes.csv: max KE over the second half of the sampled times over
+// the max over the first half (floored at 1e-6 of the initial mechanical energy, so that a
+// start at rest does not divide by zero); also the largest density deviation column.
+void energy_from_probes(const fs::path& csv, double& ratio, double& max_dev) {
+  ratio = 0;
+  std::ifstream in(csv);
+  std::string line;
+  if (!std::getline(in, line)) return;
+  std::vector<std::string> head;
+  {
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) head.push_back(c);
+  }
+  const auto col = [&](const std::string& n) { return int(std::find(head.begin(), head.end(), n) - head.begin()); };
+  const int it = col("t"), ik = col("kinetic_energy"), ip = col("potential_energy"), id = col("max_density_deviation");
+  if (it >= int(head.size()) || ik >= int(head.size())) return;
+  std::vector<double> t, ke;
+  double e0 = kNaN;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) v.push_back(std::strtod(c.c_str(), nullptr));
+    if (int(v.size()) != int(head.size())) continue;
+    t.push_back(v[it]);
+    ke.push_back(v[ik]);
+    if (std::isnan(e0)) e0 = v[ik] + (ip < int(head.size()) ? v[ip] : 0.0);
+    if (id < int(head.size())) max_dev = std::max(max_dev, v[id]);
+  }
+  if (t.size() < 2) return;
+  const double half = 0.5 * (t.front() + t.back());
+  double early = 0, late = 0;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (t[k] <= half) early = std::max(early, ke[k]);
+    else late = std::max(late, ke[k]);
+  }
+  const double floor = std::max(1e-6 * std::abs(e0), 1e-300);
+  ratio = late / std::max(early, floor);
+}
+
+}  // namespace
+
+Outcome classify(const RunResult& r, const CriticalCflSpec& spec) {
+  Outcome o;
+  if (r.status == "error" || r.status == "interrupted" || r.status == "pending" || !r.summary.is_object()) {
+    o.outcome = r.status == "pending" ? "pending" : "error";
+    o.reasons.push_back(r.message.empty() ? "no summary.json" : r.message);
+    return o;
+  }
+  if (r.status == "blew_up") o.reasons.push_back("blew_up");
+  if (metric(r.summary, "lost") > 0) o.reasons.push_back("lost");
+  if (metric(r.summary, "penetrated") > 0) o.reasons.push_back("penetrated");
+  o.density_deviation = std::max(0.0, metric(r.summary, "max_density_deviation"));
+  if (std::isnan(o.density_deviation)) o.density_deviation = 0;
+  energy_from_probes(fs::path(r.folder) / "probes.csv", o.energy_ratio, o.density_deviation);
+  if (o.density_deviation > spec.max_density_deviation) o.reasons.push_back("density");
+  if (o.energy_ratio > spec.energy_growth) o.reasons.push_back("energy");
+  o.outcome = o.reasons.empty() ? "stable" : o.reasons.front();
+  return o;
+}
+
+std::vector<CriticalCflResult> critical_cfl(const StudySpec& spec, const std::vector<Variant>& variants,
+                                            const RunnerOptions& opt) {
+  const CriticalCflSpec& cc = spec.critical;
+  struct State {
+    double lo = kNaN, hi = kNaN;  // largest stable, smallest failing
+    bool done = false;
+  };
+  std::vector<CriticalCflResult> res(variants.size());
+  std::vector<State> st(variants.size());
+  for (std::size_t v = 0; v < variants.size(); ++v) res[v].variant = variants[v];
+
+  const auto request = [&](std::size_t v, double cfl) {
+    RunRequest q;
+    q.case_path = spec.case_path;
+    q.overrides = variants[v].overrides;
+    q.overrides.push_back(fmt::format("scheme.cfl={:.17g}", cfl));
+    q.label = fmt::format("{}{}cfl={:.4g}", variants[v].label, variants[v].label.empty() ? "" : ", ", cfl);
+    return q;
+  };
+  for (int round = 0;; ++round) {
+    std::vector<RunRequest> batch;
+    std::vector<std::pair<std::size_t, double>> who;
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      if (st[v].done) continue;
+      std::vector<double> cfls;
+      if (round == 0) cfls = {cc.low, cc.high};
+      else cfls = {0.5 * (st[v].lo + st[v].hi)};
+      for (double c : cfls) { batch.push_back(request(v, c)); who.emplace_back(v, c); }
+    }
+    if (batch.empty()) break;
+    const std::vector<RunResult> runs = run_all(batch, opt);
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      const auto [v, c] = who[k];
+      CflTrial t{c, runs[k], classify(runs[k], cc)};
+      if (t.outcome.outcome == "error" || t.outcome.outcome == "pending") {
+        st[v].done = true;
+        if (res[v].note.empty())
+          res[v].note = t.outcome.outcome == "pending" ? "dry run" : "a trial run failed to run: " + t.outcome.reasons.front();
+      } else if (t.outcome.failed()) {
+        if (std::isnan(st[v].hi) || c < st[v].hi) { st[v].hi = c; res[v].failure_mode = t.outcome.outcome; }
+      } else if (std::isnan(st[v].lo) || c > st[v].lo) {
+        st[v].lo = c;
+      }
+      res[v].trials.push_back(std::move(t));
+    }
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+      if (st[v].done) continue;
+      auto& r = res[v];
+      if (std::isnan(st[v].lo)) { st[v].done = true; r.note = fmt::format("fails already at the lowest CFL tried ({:g})", cc.low); }
+      else if (std::isnan(st[v].hi)) { st[v].done = true; r.note = fmt::format("stable over the whole bracket (up to {:g})", cc.high); }
+      else if (st[v].hi - st[v].lo <= cc.tolerance * (1 + 1e-9)) st[v].done = true;
+      else if (int(r.trials.size()) >= cc.max_runs) { st[v].done = true; r.note = fmt::format("stopped after {} runs", cc.max_runs); }
+    }
+  }
+  for (std::size_t v = 0; v < variants.size(); ++v) {
+    res[v].critical = st[v].lo;
+    res[v].failing = st[v].hi;
+  }
+  return res;
+}
+
+}  // namespace nappe::harness

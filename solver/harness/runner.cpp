@@ -1,0 +1,223 @@
+// Child runs of `nappe run` (see runner.hpp): hash of the resolved inputs -> run folder,
+// reuse, posix_spawn with the log in run.log, `jobs` at a time.
+#include "harness/runner.hpp"
+
+#include <fcntl.h>
+#include <sched.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "geometry/scene.hpp"
+#include "io/case_file.hpp"
+#include "version.hpp"
+
+extern char** environ;
+
+namespace nappe::harness {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+std::string self_exe() {
+  std::error_code ec;
+  const fs::path p = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("nappe") : p.string();
+}
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  if (!in) return nullptr;
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception&) {
+    return nullptr;
+  }
+}
+
+std::string last_line(const fs::path& p) {
+  std::ifstream in(p);
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto cr = line.rfind('\r');  // progress lines overwrite themselves with \r
+    if (cr != std::string::npos) line = line.substr(cr + 1);
+    if (line.find_first_not_of(" \t") != std::string::npos) last = line;
+  }
+  return last;
+}
+
+int exit_code_of(const std::string& status) {
+  return status == "completed" ? 0 : status == "blew_up" ? 4 : status == "interrupted" ? 5 : 1;
+}
+
+// The child's environment: ours, with OMP_WAIT_POLICY=passive unless set (several runs share
+// the cores: spinning OpenMP threads would slow every other run down).
+std::vector<std::string> child_environment() {
+  std::vector<std::string> env;
+  bool has_wait = false;
+  for (char** e = environ; e && *e; ++e) {
+    env.emplace_back(*e);
+    if (std::strncmp(*e, "OMP_WAIT_POLICY=", 16) == 0) has_wait = true;
+  }
+  if (!has_wait) env.emplace_back("OMP_WAIT_POLICY=passive");
+  return env;
+}
+
+pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
+  std::vector<char*> argv, envp;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  static const std::vector<std::string> env = child_environment();
+  for (const auto& e : env) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), envp.data());
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) throw std::runtime_error(fmt::format("cannot start {}: {}", args[0], std::strerror(rc)));
+  return pid;
+}
+
+// Fills r from the folder's summary.json (after a run or for a reuse).
+void read_back(RunResult& r) {
+  r.summary = read_json(fs::path(r.folder) / "summary.json");
+  if (r.summary.is_object()) {
+    r.status = r.summary.value("status", std::string("error"));
+    r.message = r.summary.value("diagnosis", std::string());
+  } else {
+    r.status = "error";
+    r.summary = nullptr;
+    r.message = last_line(fs::path(r.folder) / "run.log");
+  }
+}
+
+}  // namespace
+
+int available_cores() {
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0) return std::max(1, CPU_COUNT(&set));
+  const long n = sysconf(_SC_NPROCESSORS_ONLN);
+  return n > 0 ? int(n) : 1;
+}
+
+std::string resolved_inputs(const RunRequest& r) {
+  const Case c = load_case(r.case_path, r.overrides);
+  std::istringstream in(resolved_toml(c));
+  std::string line, text;
+  while (std::getline(in, line))
+    if (line.rfind("#", 0) != 0) text += line + "\n";  // the comment names the source path: not an input
+  return text + fmt::format("# nappe {} {}\n", kVersion, kGitCommit);
+}
+
+std::string inputs_hash(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a, 64 bit: stable across builds and machines
+  for (unsigned char ch : text) { h ^= ch; h *= 1099511628211ULL; }
+  return fmt::format("{:016x}", h);
+}
+
+std::vector<RunResult> run_all(const std::vector<RunRequest>& reqs, const RunnerOptions& opt) {
+  std::vector<RunResult> out(reqs.size());
+  const std::string exe = self_exe();
+  std::size_t done = 0;
+  const auto report = [&](std::size_t i) {
+    ++done;
+    if (opt.quiet) return;
+    const RunResult& r = out[i];
+    std::string what = r.reused ? "reused" : r.status == "pending" ? "to run" : fmt::format("{:.1f} s", r.seconds);
+    std::printf("[%zu/%zu] %-40s %-10s %-8s %s\n", done, reqs.size(), reqs[i].label.c_str(), r.status.c_str(),
+                what.c_str(), fs::path(r.folder).filename().c_str());
+    if (!r.message.empty() && r.status != "completed") std::printf("        %s\n", r.message.c_str());
+    std::fflush(stdout);
+  };
+
+  // 1. Resolve every request: hash, folder, reuse; estimate the cost of the others.
+  std::vector<std::pair<double, std::size_t>> todo;  // (estimated cost, index)
+  std::vector<std::string> texts(reqs.size());
+  for (std::size_t i = 0; i < reqs.size(); ++i) {
+    RunResult& r = out[i];
+    Case c;
+    try {
+      c = load_case(reqs[i].case_path, reqs[i].overrides);
+      texts[i] = resolved_inputs(reqs[i]);
+    } catch (const std::exception& e) {
+      r.status = "error";
+      r.exit_code = 2;
+      r.message = e.what();
+      report(i);
+      continue;
+    }
+    r.hash = inputs_hash(texts[i]);
+    r.folder = (fs::absolute(opt.pool) / (c.name + "-" + r.hash)).string();
+    const fs::path dir(r.folder);
+    const nlohmann::json inputs = read_json(dir / "study_inputs.json");
+    if (!opt.force && inputs.is_object() && inputs.value("hash", "") == r.hash && fs::exists(dir / "summary.json")) {
+      read_back(r);
+      if (r.status == "completed" || r.status == "blew_up") {
+        r.reused = true;
+        r.exit_code = exit_code_of(r.status);
+        report(i);
+        continue;
+      }
+    }
+    if (opt.dry_run) { r.status = "pending"; r.message.clear(); report(i); continue; }
+    // particles x steps: N t_end c0 / (cfl h)
+    todo.emplace_back(estimate_particle_count(c) * c.t_end * c.effective_c0() / (c.effective_cfl() * c.h()), i);
+  }
+  // 2. Run them, the most expensive first (so that a long run does not start last).
+  std::stable_sort(todo.begin(), todo.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
+  std::size_t next = 0;
+  while (next < todo.size() || !running.empty()) {
+    while (next < todo.size() && int(running.size()) < std::max(1, opt.jobs)) {
+      const std::size_t i = todo[next++].second;
+      const fs::path dir(out[i].folder);
+      std::error_code ec;
+      fs::remove_all(dir, ec);  // a stale or partial run of the same inputs
+      fs::create_directories(dir);
+      const nlohmann::json j{{"hash", out[i].hash}, {"case_path", reqs[i].case_path}, {"overrides", reqs[i].overrides},
+                             {"nappe", {{"version", kVersion}, {"commit", kGitCommit}}}, {"resolved", texts[i]}};
+      std::ofstream(dir / "study_inputs.json") << j.dump(2) << "\n";
+      std::vector<std::string> args{exe, "run", reqs[i].case_path, "--out", out[i].folder, "--quiet", "--threads",
+                                    std::to_string(opt.threads)};
+      for (const auto& o : reqs[i].overrides) { args.push_back("--set"); args.push_back(o); }
+      running[spawn(args, dir / "run.log")] = {i, Clock::now()};
+    }
+    int wstatus = 0;
+    const pid_t pid = waitpid(-1, &wstatus, 0);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+    }
+    auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const auto [i, t0] = it->second;
+    running.erase(it);
+    RunResult& r = out[i];
+    r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    r.exit_code = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus);
+    read_back(r);
+    report(i);
+  }
+  return out;
+}
+
+}  // namespace nappe::harness

@@ -1,0 +1,50 @@
+#pragma once
+// Runs cases the way a user does: each request is one `nappe run CASE --out FOLDER --set ...`
+// child process of the same binary (/proc/self/exe), up to `jobs` at a time, each with
+// `threads` OpenMP threads. The folder is named by a hash of the resolved inputs (the case as
+// `nappe check` would print it, with every default filled in, plus the solver version and
+// commit), so that a run already done with the same inputs is reused, not run again.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace nappe::harness {
+
+struct RunRequest {
+  std::string case_path;
+  std::vector<std::string> overrides;  // "key=value" for --set
+  std::string label;                   // for the progress line
+};
+
+struct RunResult {
+  std::string folder;                  // absolute path of the run folder
+  std::string hash;                    // 16 hex digits
+  bool reused = false;                 // summary.json with the same inputs was already there
+  int exit_code = -1;                  // of `nappe run` (0 ok, 2 bad input, 4 blew up, ...)
+  std::string status;                  // summary.json's status, or "error" when there is none
+  std::string message;                 // diagnosis or the last line of run.log
+  nlohmann::json summary;              // summary.json (null when missing)
+  double seconds = 0;                  // wall time of the child (0 when reused)
+};
+
+struct RunnerOptions {
+  std::string pool;                    // folder that holds the run folders
+  int jobs = 2;                        // child processes at once
+  int threads = 1;                     // --threads of each child
+  bool force = false;                  // rerun even when a matching summary exists
+  bool dry_run = false;                // only resolve, hash and report reuse
+  bool quiet = false;                  // no progress lines
+};
+
+// The resolved inputs of a request and their hash (throws CaseError on a bad case/override).
+std::string resolved_inputs(const RunRequest& r);
+std::string inputs_hash(const std::string& resolved_text);
+
+// Runs every request (in order of the vector, `jobs` at a time); results in the same order.
+std::vector<RunResult> run_all(const std::vector<RunRequest>& requests, const RunnerOptions& opt);
+
+// The number of cores this process may use (sched_getaffinity), at least 1.
+int available_cores();
+
+}  // namespace nappe::harness

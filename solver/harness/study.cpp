@@ -1,0 +1,161 @@
+// run_study: expand the study into variants, run them (harness/runner), write the tables.
+#include "harness/study.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "io/case_file.hpp"
+#include "version.hpp"
+
+namespace nappe::harness {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+void write_json(const fs::path& p, const json& j) {
+  const fs::path tmp = p.string() + ".tmp";
+  std::ofstream(tmp) << j.dump(2) << "\n";
+  fs::rename(tmp, p);
+}
+
+json header(const StudySpec& s, const StudyOptions& opt, int threads) {
+  json axes = json::array();
+  for (const auto& a : s.axes) {
+    json vals = json::array();
+    for (std::size_t k = 0; k < a.values.size(); ++k)
+      vals.push_back(std::isfinite(a.numbers[k]) ? json(a.numbers[k]) : json(a.shown[k]));
+    axes.push_back({{"parameter", a.parameter}, {"key", a.key}, {"values", vals}, {"labels", a.labels}});
+  }
+  json fixed = json::object();
+  for (const auto& [k, v] : s.fixed) fixed[k] = v;
+  return {{"study", s.name}, {"description", s.description}, {"file", fs::absolute(s.file).string()},
+          {"case_file", s.case_path}, {"mode", s.mode}, {"axes", axes}, {"fixed", fixed}, {"metrics", s.metrics},
+          {"error", {{"metric", s.error_metric.empty() ? json(nullptr) : json(s.error_metric)},
+                     {"reference", s.error_reference}, {"label", s.error_label},
+                     {"target", std::isfinite(s.error_target) ? json(s.error_target) : json(nullptr)}}},
+          {"convergence_metrics", s.convergence_metrics.empty() ? s.metrics : s.convergence_metrics},
+          {"nappe", {{"version", kVersion}, {"commit", kGitCommit}}}, {"jobs", opt.jobs}, {"threads_per_run", threads},
+          {"pool", fs::absolute(opt.pool).string()}};
+}
+
+std::string num(const json& v, const char* spec, double scale = 1) {
+  return v.is_number() ? fmt::format(fmt::runtime(spec), scale * v.get<double>()) : std::string("-");
+}
+
+void print_convergence(const json& conv) {
+  for (const auto& [m, list] : conv["metrics"].items())
+    for (const auto& e : list) {
+      const std::string group = e["group"].get<std::string>().empty() ? "" : " [" + e["group"].get<std::string>() + "]";
+      if (e["gci"].is_null()) {
+        std::printf("  GCI of %s%s: %s\n", m.c_str(), group.c_str(), e.value("note", "").c_str());
+        continue;
+      }
+      const json& g = e["gci"];
+      std::printf("  GCI of %s%s: %s, p = %s, phi_ext = %s, GCI_fine = %s %%, GCI_23/(r^p GCI_12) = %s\n", m.c_str(),
+                  group.c_str(), g["type"].get<std::string>().c_str(), num(g["p"], "{:.3g}").c_str(),
+                  num(g["phi_ext"], "{:.6g}").c_str(), num(g["gci_fine"], "{:.3g}", 100).c_str(),
+                  num(g["asymptotic_ratio"], "{:.3g}").c_str());
+    }
+}
+
+json critical_entry(const CriticalCflResult& r) {
+  json trials = json::array();
+  for (const auto& t : r.trials) trials.push_back({{"cfl", t.cfl}, {"outcome", t.outcome.outcome}});
+  const auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  return {{"label", r.variant.label}, {"critical_cfl", num(r.critical)}, {"failing_cfl", num(r.failing)},
+          {"failure_mode", r.failure_mode.empty() ? json(nullptr) : json(r.failure_mode)}, {"note", r.note},
+          {"trials", trials}};
+}
+
+}  // namespace
+
+int run_study(const StudySpec& spec, const StudyOptions& in) {
+  StudyOptions opt = in;
+  if (opt.out.empty()) opt.out = "runs/studies/" + spec.name;
+  if (opt.pool.empty()) opt.pool = (fs::path(opt.out) / "runs").string();
+  opt.jobs = std::max(1, opt.jobs);
+  const int threads = opt.threads > 0 ? opt.threads : std::max(1, available_cores() / opt.jobs);
+  fs::create_directories(opt.out);
+  fs::create_directories(opt.pool);
+  RunnerOptions ro{opt.pool, opt.jobs, threads, opt.force, opt.dry_run, opt.quiet};
+  const auto t0 = std::chrono::steady_clock::now();
+
+  json study = header(spec, opt, threads);
+  try {
+    study["case"] = load_case(spec.case_path).name;
+  } catch (const std::exception& e) {
+    throw StudyError(fmt::format("{}: case '{}': {}", spec.file, spec.case_arg, e.what()));
+  }
+  json rows = json::array();
+  if (spec.mode == "critical_cfl") {
+    const std::vector<Variant> variants = expand(spec);
+    const auto results = critical_cfl(spec, variants, ro);
+    json per_variant = json::array();
+    for (const auto& r : results) {
+      for (const auto& t : r.trials) {
+        json row = run_row(spec, r.variant, t.run, opt.out);
+        row["cfl"] = t.cfl;
+        row["inputs"]["cfl"] = t.cfl;
+        row["outcome"] = t.outcome.outcome;
+        row["reasons"] = t.outcome.reasons;
+        row["energy_ratio"] = t.outcome.energy_ratio;
+        row["density_deviation"] = t.outcome.density_deviation;
+        rows.push_back(row);
+      }
+      per_variant.push_back(critical_entry(r));
+    }
+    study["critical_cfl"] = {{"low", spec.critical.low}, {"high", spec.critical.high}, {"tolerance", spec.critical.tolerance},
+                             {"max_density_deviation", spec.critical.max_density_deviation},
+                             {"energy_growth", spec.critical.energy_growth}, {"variants", per_variant}};
+    write_json(fs::path(opt.out) / "critical_cfl.json", study["critical_cfl"]);
+  } else {
+    const std::vector<Variant> variants = expand(spec);
+    std::vector<RunRequest> reqs;
+    for (const auto& v : variants) reqs.push_back({spec.case_path, v.overrides, v.label});
+    const std::vector<RunResult> results = run_all(reqs, ro);
+    for (std::size_t k = 0; k < variants.size(); ++k) rows.push_back(run_row(spec, variants[k], results[k], opt.out));
+  }
+  study["runs"] = rows;
+  study["elapsed_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  long reused = 0, failed = 0;
+  double run_seconds = 0;
+  for (const auto& r : rows) {
+    reused += r["reused"].get<bool>();
+    const std::string st = r["status"];
+    if (st != "completed" && st != "blew_up" && st != "pending") ++failed;
+    if (r["costs"].contains("wall_seconds") && r["costs"]["wall_seconds"].is_number()) run_seconds += r["costs"]["wall_seconds"].get<double>();
+  }
+  study["reused"] = reused;
+  study["sum_run_wall_seconds"] = run_seconds;
+  if (opt.dry_run) {
+    std::printf("%s: %zu runs (%ld reused), dry run: nothing written\n", spec.name.c_str(), rows.size(), reused);
+    return 0;
+  }
+  write_json(fs::path(opt.out) / "study.json", study);
+  write_csv(spec, rows, (fs::path(opt.out) / "study.csv").string());
+  if (spec.dx_axis() >= 0 && spec.axes[spec.dx_axis()].values.size() >= 3) {  // a GCI needs three spacings
+    json conv = convergence_table(spec, rows);
+    conv["case"] = study.value("case", json(nullptr));
+    write_json(fs::path(opt.out) / "convergence.json", conv);
+    if (!opt.quiet) print_convergence(conv);
+  }
+  if (!opt.quiet) {
+    if (spec.mode == "critical_cfl")
+      for (const auto& v : study["critical_cfl"]["variants"])
+        std::printf("  critical CFL [%s]: stable up to %s, fails at %s (%s) %s\n", v["label"].get<std::string>().c_str(),
+                    v["critical_cfl"].dump().c_str(), v["failing_cfl"].dump().c_str(),
+                    v["failure_mode"].is_null() ? "-" : v["failure_mode"].get<std::string>().c_str(), v["note"].get<std::string>().c_str());
+    std::printf("%s: %zu runs (%ld reused, %ld failed to run), %.1f s; wrote %s\n", spec.name.c_str(), rows.size(), reused,
+                failed, study["elapsed_seconds"].get<double>(), (fs::path(opt.out) / "study.json").c_str());
+  }
+  return failed ? 1 : 0;
+}
+
+}  // namespace nappe::harness

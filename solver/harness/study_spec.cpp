@@ -1,0 +1,280 @@
+// Study files (see study_spec.hpp for the format): read, checked, expanded into variants.
+#include "harness/study_spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <optional>
+#include <set>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "io/case_file.hpp"
+
+namespace nappe::harness {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+[[noreturn]] void fail(const std::string& file, const std::string& key, const std::string& what) {
+  throw StudyError(fmt::format("{}: key '{}': {}", file, key, what));
+}
+
+// A TOML value as a --set literal (strings quoted, so that "true" stays a string) and for display.
+void literal(const toml::node& n, const std::string& file, const std::string& key, std::string& lit,
+             std::string& shown, double& number) {
+  number = std::numeric_limits<double>::quiet_NaN();
+  if (auto s = n.as_string()) {
+    shown = s->get();
+    lit = "\"" + shown + "\"";
+  } else if (auto i = n.as_integer()) {
+    number = double(i->get());
+    lit = shown = fmt::format("{}", i->get());
+  } else if (auto f = n.as_floating_point()) {
+    number = f->get();
+    lit = fmt::format("{:.17g}", number);
+    if (lit.find_first_of(".en") == std::string::npos) lit += ".0";  // stay a float in TOML
+    shown = fmt::format("{:g}", number);
+  } else if (auto b = n.as_boolean()) {
+    lit = shown = b->get() ? "true" : "false";
+  } else {
+    fail(file, key, "expected a number, a string or a boolean");
+  }
+}
+
+std::vector<std::string> string_list(const toml::table& t, const std::string& key, const std::string& file,
+                                     const std::string& where) {
+  std::vector<std::string> out;
+  const toml::node* n = t.get(key);
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a) fail(file, where + key, "expected an array of strings");
+  for (const auto& e : *a) {
+    if (!e.is_string()) fail(file, where + key, "expected an array of strings");
+    out.push_back(e.as_string()->get());
+  }
+  return out;
+}
+
+double number(const toml::table& t, const std::string& key, double dflt, const std::string& file, const std::string& where) {
+  const toml::node* n = t.get(key);
+  if (!n) return dflt;
+  if (auto f = n->as_floating_point()) return f->get();
+  if (auto i = n->as_integer()) return double(i->get());
+  fail(file, where + key, "expected a number");
+}
+
+void reject_unknown(const toml::table& t, const std::set<std::string>& allowed, const std::string& file,
+                    const std::string& where) {
+  for (const auto& [k, v] : t)
+    if (!allowed.count(std::string(k.str()))) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail(file, where + std::string(k.str()), "unknown key (allowed: " + list + ")");
+    }
+}
+
+// [fixed] may use dotted keys (time.t_end = 2) or quoted ones ("time.t_end" = 2): flatten both.
+void flatten(const toml::table& t, const std::string& prefix, const std::string& file,
+             std::vector<std::pair<std::string, std::string>>& out) {
+  for (const auto& [k, v] : t) {
+    const std::string key = prefix + std::string(k.str());
+    if (auto sub = v.as_table()) { flatten(*sub, key + ".", file, out); continue; }
+    std::string lit, shown;
+    double num;
+    literal(v, file, "fixed." + key, lit, shown, num);
+    out.emplace_back(parameter_key(key), lit);
+  }
+}
+
+// Axes given as `scale`: values = factor * the case's resolved value of the key (with the fixed
+// overrides applied), e.g. dx = 4, 2, 1 times the case's own spacing.
+void resolve_scales(StudySpec& s) {
+  std::vector<std::string> fixed;
+  for (const auto& [k, v] : s.fixed) fixed.push_back(k + "=" + v);
+  std::optional<toml::table> resolved;
+  for (auto& a : s.axes) {
+    if (a.scale.empty()) continue;
+    if (!resolved) resolved = toml::parse(resolved_toml(load_case(s.case_path, fixed)));
+    const std::optional<double> base = resolved->at_path(a.key).value<double>();
+    if (!base) fail(s.file, a.parameter, fmt::format("scale needs a numeric case value of '{}'", a.key));
+    for (double f : a.scale) {
+      const double v = f * *base;
+      a.numbers.push_back(v);
+      a.values.push_back(fmt::format("{:.17g}", v));
+      a.shown.push_back(fmt::format("{:.4g}", v));
+    }
+  }
+}
+
+}  // namespace
+
+std::string parameter_key(const std::string& p) {
+  static const std::map<std::string, std::string> alias = {
+      {"dx", "discretisation.dx"},         {"h_over_dx", "discretisation.h_over_dx"},
+      {"kernel", "discretisation.kernel"}, {"cfl", "scheme.cfl"},
+      {"wall", "scheme.wall"},             {"density", "scheme.density"},
+      {"integrator", "scheme.integrator"}, {"t_end", "time.t_end"}};
+  auto it = alias.find(p);
+  return it == alias.end() ? p : it->second;
+}
+
+int StudySpec::dx_axis() const {
+  for (std::size_t i = 0; i < axes.size(); ++i)
+    if (axes[i].is_dx()) return int(i);
+  return -1;
+}
+
+StudySpec load_study(const std::string& path, std::string (*resolve_case)(const std::string&)) {
+  StudySpec s;
+  s.file = path;
+  s.dir = fs::absolute(fs::path(path)).parent_path().string();
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw StudyError(fmt::format("{}: line {}: {}", path, e.source().begin.line, e.description()));
+  }
+  reject_unknown(root, {"name", "description", "case", "mode", "metrics", "axis", "fixed", "error", "convergence", "critical_cfl"},
+                 path, "");
+  s.name = root["name"].value_or(fs::path(path).stem().string());
+  s.description = root["description"].value_or(std::string());
+  s.mode = root["mode"].value_or(std::string("sweep"));
+  if (s.mode != "sweep" && s.mode != "critical_cfl") fail(path, "mode", "expected \"sweep\" or \"critical_cfl\"");
+  s.case_arg = root["case"].value_or(std::string());
+  if (s.case_arg.empty()) fail(path, "case", "missing: the case file (relative to the study) or a bundled case name");
+  const fs::path beside = fs::path(s.dir) / s.case_arg;
+  s.case_path = fs::exists(beside) ? (fs::is_directory(beside) ? (beside / "case.toml").string() : beside.string())
+                                   : resolve_case(s.case_arg);
+  s.case_exists = fs::is_regular_file(s.case_path);
+
+  s.metrics = string_list(root, "metrics", path, "");
+  if (const toml::array* axes = root["axis"].as_array()) {
+    for (std::size_t i = 0; i < axes->size(); ++i) {
+      const std::string where = fmt::format("axis[{}].", i);
+      const toml::table* t = (*axes)[i].as_table();
+      if (!t) fail(path, "axis", "expected [[axis]] tables");
+      reject_unknown(*t, {"parameter", "values", "scale", "labels"}, path, where);
+      Axis a;
+      a.parameter = (*t)["parameter"].value_or(std::string());
+      if (a.parameter.empty()) fail(path, where + "parameter", "missing");
+      a.key = parameter_key(a.parameter);
+      const toml::array* vals = (*t)["values"].as_array();
+      const toml::array* scale = (*t)["scale"].as_array();
+      if ((vals != nullptr) == (scale != nullptr)) fail(path, where + "values", "give either values or scale");
+      if (scale) {  // factors on the case's own value of the key: resolved below, once the case is known
+        if (scale->empty()) fail(path, where + "scale", "expected a non-empty array of numbers");
+        for (const auto& v : *scale) {
+          if (!v.is_number()) fail(path, where + "scale", "expected numbers");
+          a.scale.push_back(v.value<double>().value());
+          if (!(a.scale.back() > 0)) fail(path, where + "scale", "factors must be positive");
+        }
+      }
+      for (const auto& v : vals ? *vals : toml::array{}) {
+        std::string lit, shown;
+        double num;
+        literal(v, path, where + "values", lit, shown, num);
+        a.values.push_back(lit);
+        a.shown.push_back(shown);
+        a.numbers.push_back(num);
+      }
+      a.labels = string_list(*t, "labels", path, where);
+      const std::size_t n = scale ? a.scale.size() : a.values.size();
+      if (!a.labels.empty() && a.labels.size() != n)
+        fail(path, where + "labels", fmt::format("{} labels for {} values", a.labels.size(), n));
+      if (a.is_dx())
+        for (double d : a.numbers)
+          if (!(d > 0)) fail(path, where + "values", "dx values must be positive numbers");
+      for (const auto& b : s.axes)
+        if (b.key == a.key) fail(path, where + "parameter", "'" + a.key + "' is swept twice");
+      s.axes.push_back(std::move(a));
+    }
+  } else if (root.get("axis")) {
+    fail(path, "axis", "expected [[axis]] tables");
+  }
+  if (s.axes.empty() && s.mode == "sweep") fail(path, "axis", "a sweep needs at least one [[axis]]");
+  if (const toml::table* f = root["fixed"].as_table()) flatten(*f, "", path, s.fixed);
+  if (s.case_exists) resolve_scales(s);
+  for (auto& a : s.axes)
+    if (a.labels.empty()) a.labels = a.shown;
+  for (const auto& [k, v] : s.fixed)
+    for (const auto& a : s.axes)
+      if (a.key == k) fail(path, "fixed." + k, "is also swept by an axis");
+
+  if (const toml::table* e = root["error"].as_table()) {
+    reject_unknown(*e, {"metric", "reference", "label", "target"}, path, "error.");
+    s.error_target = number(*e, "target", s.error_target, path, "error.");
+    if (e->get("target") && !(std::isfinite(s.error_target) && s.error_target != 0))
+      fail(path, "error.target", "must be a non-zero number");
+    s.error_metric = (*e)["metric"].value_or(std::string());
+    s.error_reference = (*e)["reference"].value_or(std::string("exact"));
+    s.error_label = (*e)["label"].value_or(s.error_metric);
+    if (s.error_metric.empty()) fail(path, "error.metric", "missing");
+  }
+  if (!s.error_metric.empty() && std::find(s.metrics.begin(), s.metrics.end(), s.error_metric) == s.metrics.end())
+    s.metrics.push_back(s.error_metric);
+  if (const toml::table* c = root["convergence"].as_table()) {
+    reject_unknown(*c, {"metrics"}, path, "convergence.");
+    s.convergence_metrics = string_list(*c, "metrics", path, "convergence.");
+    for (const auto& m : s.convergence_metrics)
+      if (std::find(s.metrics.begin(), s.metrics.end(), m) == s.metrics.end()) s.metrics.push_back(m);
+  }
+  if (const toml::table* c = root["critical_cfl"].as_table()) {
+    const std::string w = "critical_cfl.";
+    reject_unknown(*c, {"low", "high", "tolerance", "max_runs", "max_density_deviation", "energy_growth"}, path, w);
+    auto& cc = s.critical;
+    cc.low = number(*c, "low", cc.low, path, w);
+    cc.high = number(*c, "high", cc.high, path, w);
+    cc.tolerance = number(*c, "tolerance", cc.tolerance, path, w);
+    cc.max_runs = int(number(*c, "max_runs", cc.max_runs, path, w));
+    cc.max_density_deviation = number(*c, "max_density_deviation", cc.max_density_deviation, path, w);
+    cc.energy_growth = number(*c, "energy_growth", cc.energy_growth, path, w);
+    if (!(cc.low > 0 && cc.high > cc.low)) fail(path, w + "low", "need 0 < low < high");
+    if (!(cc.tolerance > 0)) fail(path, w + "tolerance", "must be positive");
+    if (cc.max_runs < 2) fail(path, w + "max_runs", "must be at least 2 (the bracket)");
+  } else if (s.mode == "critical_cfl") {
+    // defaults apply
+  }
+  if (s.mode == "critical_cfl")
+    for (const auto& a : s.axes)
+      if (a.key == "scheme.cfl") fail(path, "axis", "mode = \"critical_cfl\" bisects scheme.cfl itself: do not sweep it");
+  return s;
+}
+
+std::vector<Variant> expand(const StudySpec& s, int skip_axis) {
+  std::vector<std::size_t> axes;
+  for (std::size_t i = 0; i < s.axes.size(); ++i)
+    if (int(i) != skip_axis) axes.push_back(i);
+  std::vector<Variant> out;
+  for (const auto& a : s.axes)
+    if (a.values.empty()) return out;  // a `scale` axis of a case that does not exist
+  std::vector<std::size_t> at(s.axes.size(), 0);
+  while (true) {
+    Variant v;
+    v.at = at;
+    for (const auto& [k, lit] : s.fixed) v.overrides.push_back(k + "=" + lit);
+    for (std::size_t i : axes) {
+      const Axis& a = s.axes[i];
+      v.overrides.push_back(a.key + "=" + a.values[at[i]]);
+      const std::string part = a.parameter + "=" + a.labels[at[i]];
+      v.label += (v.label.empty() ? "" : ", ") + part;
+      if (!a.is_dx()) v.group += (v.group.empty() ? "" : ", ") + part;
+    }
+    out.push_back(std::move(v));
+    // odometer over the axes, the last fastest
+    std::size_t k = axes.size();
+    while (k > 0) {
+      const std::size_t i = axes[k - 1];
+      if (++at[i] < s.axes[i].values.size()) break;
+      at[i] = 0;
+      --k;
+    }
+    if (k == 0) break;
+  }
+  return out;
+}
+
+}  // namespace nappe::harness

@@ -1,0 +1,38 @@
+// First contact: the first time any fluid particle enters a region (for the weir: the nappe
+// reaching the floor downstream of the plate). Checked after every step, so the time is
+// resolved to one time step.
+#include <cmath>
+
+#include "probes/probe.hpp"
+#include "probes/probes.hpp"
+
+namespace nappe {
+
+class FirstContact final : public Probe {
+ public:
+  using Probe::Probe;
+  std::vector<std::string> columns() const override { return {"contact"}; }
+  void sample(const ProbeContext&, std::vector<double>& row) override { row.push_back(std::isfinite(t_) ? 1.0 : 0.0); }
+  void after_step(const ProbeContext& ctx) override {
+    if (std::isfinite(t_)) return;
+    const auto r = spec_.get_vec("region");
+    const double top = spec_.params.count("band_dx") ? r[1] + spec_.get("band_dx", 0) * ctx.c.dx : r[3];
+    for (std::size_t i = 0; i < ctx.ps.size(); ++i)
+      if (ctx.ps.kind[i] == Kind::fluid && ctx.ps.x[i] >= r[0] && ctx.ps.x[i] <= r[2] && ctx.ps.y[i] >= r[1] &&
+          ctx.ps.y[i] <= top) {
+        t_ = ctx.t;
+        return;
+      }
+  }
+  void finish(const ProbeContext&, Metrics& m) override { m[spec_.get_str("metric", name())] = t_; }
+
+ private:
+  double t_ = NAN;
+};
+
+std::unique_ptr<Probe> make_first_contact(const ProbeSpec& s) {
+  if (s.get_vec("region").size() != 4) throw std::invalid_argument("first_contact: region needs [x0, y0, x1, y1]");
+  return std::make_unique<FirstContact>(s);
+}
+
+}  // namespace nappe

@@ -1,0 +1,58 @@
+// Jet (nappe) profile: at chosen times, for bins of width dx from x_min to x_max, the lower
+// and upper free surface of the topmost body of fluid in the bin (particles closer than
+// 2.5 dx in y belong to one body; each particle stands for dx, so the surfaces lie dx/2
+// beyond the outermost particles). Written as nappe_profile.csv (x,y_lower,y_upper) for the
+// last time, and nappe_profiles.csv (t,x,y_lower,y_upper) for all of them.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "probes/probe.hpp"
+#include "probes/probes.hpp"
+
+namespace nappe {
+
+class JetProfile final : public Probe {
+ public:
+  using Probe::Probe;
+  void sample(const ProbeContext& ctx, std::vector<double>&) override {
+    for (double tk : spec_.get_vec("times"))
+      if (std::abs(ctx.t - tk) <= 1e-9 * std::max(1.0, tk)) profile(ctx);
+  }
+  void write_files(const std::string& dir) const override {
+    std::ofstream all(dir + "/nappe_profiles.csv"), last(dir + "/nappe_profile.csv");
+    all << "t,x,y_lower,y_upper\n";
+    last << "x,y_lower,y_upper\n";
+    const double t_last = rows_.empty() ? 0 : rows_.back()[0];
+    for (const auto& r : rows_) {
+      all << fmt::format("{:.6g},{:.6g},{:.6g},{:.6g}\n", r[0], r[1], r[2], r[3]);
+      if (r[0] == t_last) last << fmt::format("{:.6g},{:.6g},{:.6g}\n", r[1], r[2], r[3]);
+    }
+  }
+
+ private:
+  void profile(const ProbeContext& ctx) {
+    const double dx = ctx.c.dx, x0 = spec_.get("x_min", 0), x1 = spec_.get("x_max", 0);
+    const int nb = std::max(1, static_cast<int>(std::ceil((x1 - x0) / dx)));
+    std::vector<std::vector<double>> bins(nb);
+    for (std::size_t i = 0; i < ctx.ps.size(); ++i) {
+      if (ctx.ps.kind[i] != Kind::fluid || ctx.ps.x[i] < x0 || ctx.ps.x[i] >= x1) continue;
+      bins[static_cast<int>((ctx.ps.x[i] - x0) / dx)].push_back(ctx.ps.y[i]);
+    }
+    for (int b = 0; b < nb; ++b) {
+      auto& ys = bins[b];
+      if (ys.empty()) continue;
+      std::sort(ys.begin(), ys.end(), std::greater<>());
+      std::size_t k = 0;
+      while (k + 1 < ys.size() && ys[k] - ys[k + 1] < 2.5 * dx) ++k;
+      rows_.push_back({ctx.t, x0 + (b + 0.5) * dx, ys[k] - 0.5 * dx, ys[0] + 0.5 * dx});
+    }
+  }
+  std::vector<std::array<double, 4>> rows_;
+};
+
+std::unique_ptr<Probe> make_jet_profile(const ProbeSpec& s) { return std::make_unique<JetProfile>(s); }
+
+}  // namespace nappe

@@ -1,0 +1,65 @@
+#include "probes/measures.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace nappe {
+
+double fluid_colour(const ProbeContext& ctx, double x, double y) {
+  double s = 0;
+  with_kernel(ctx.sp.kernel, ctx.sp.h, [&](const auto& kern) {
+    ctx.grid.for_each_candidate(x, y, [&](std::uint32_t j) {
+      if (ctx.ps.kind[j] != Kind::fluid) return;
+      const double dx = x - ctx.ps.x[j], dy = y - ctx.ps.y[j], r2 = dx * dx + dy * dy;
+      if (r2 < kern.support2) s += kern.w_r2(r2) * ctx.ps.m[j] / ctx.ps.rho[j];
+    });
+  });
+  return s;
+}
+
+double free_surface_elevation(const ProbeContext& ctx, double x, double y_min, double y_max) {
+  // Start above the highest fluid particle near the line and walk down in dx/8 steps.
+  const double dx = ctx.c.dx;
+  double top = -INFINITY;
+  for (std::size_t i = 0; i < ctx.ps.size(); ++i)
+    if (ctx.ps.kind[i] == Kind::fluid && std::abs(ctx.ps.x[i] - x) < ctx.scene.support && ctx.ps.y[i] <= y_max)
+      top = std::max(top, ctx.ps.y[i]);
+  if (!std::isfinite(top)) return NAN;
+  double prev_y = top + ctx.scene.support, prev_c = fluid_colour(ctx, x, prev_y);
+  for (double y = prev_y - dx / 8; y >= y_min; y -= dx / 8) {
+    const double c = fluid_colour(ctx, x, y);
+    if (c >= 0.5) return prev_y + (0.5 - prev_c) / (c - prev_c) * (y - prev_y);  // linear crossing
+    prev_y = y;
+    prev_c = c;
+  }
+  return NAN;
+}
+
+double section_discharge(const ProbeContext& ctx, double x, double y_min) {
+  const double top = free_surface_elevation(ctx, x, y_min, INFINITY);
+  if (!std::isfinite(top) || top <= y_min) return 0.0;
+  const double step = ctx.c.dx / 4;
+  const int n = std::max(1, static_cast<int>(std::ceil((top - y_min) / step)));
+  const double dy = (top - y_min) / n;
+  double q = 0;
+  for (int k = 0; k < n; ++k) {
+    double u;
+    if (interpolate_fluid(ctx, x, y_min + (k + 0.5) * dy, ctx.ps.u, u)) q += u * dy;
+  }
+  return q;
+}
+
+double fluid_volume(const ProbeContext& ctx, double x0, double x1) {
+  double v = 0;
+  for (std::size_t i = 0; i < ctx.ps.size(); ++i)
+    if (ctx.ps.kind[i] == Kind::fluid && ctx.ps.x[i] >= x0 && ctx.ps.x[i] < x1) v += ctx.ps.m[i] / ctx.ps.rho[i];
+  return v;
+}
+
+double rehbock_discharge(double h0, double w, double g) {
+  if (!(h0 > 0)) return 0.0;
+  const double cd = 0.611 + 0.075 * h0 / w;
+  return 2.0 / 3.0 * cd * std::sqrt(2.0 * g) * std::pow(h0, 1.5);
+}
+
+}  // namespace nappe

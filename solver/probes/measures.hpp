@@ -1,0 +1,27 @@
+#pragma once
+// Measurements several probes share: a free-surface elevation, a section discharge, a fluid
+// volume. Each reads particles only.
+#include "probes/probe.hpp"
+
+namespace nappe {
+
+// Kernel sum sum_j V_j W(x - x_j) over fluid particles: ~1 inside the fluid, 0 outside;
+// its 0.5 contour is the free surface.
+double fluid_colour(const ProbeContext& ctx, double x, double y);
+
+// Highest y on the vertical line at x (between y_min and y_max) where the colour is >= 0.5;
+// NaN where there is no fluid on the line.
+double free_surface_elevation(const ProbeContext& ctx, double x, double y_min, double y_max);
+
+// Discharge per unit width through the vertical section at x from y_min up to the free
+// surface: integral of the SPH-interpolated u dy (m^2/s), midpoint rule at dx/4.
+double section_discharge(const ProbeContext& ctx, double x, double y_min);
+
+// Volume per unit width of the fluid with x0 <= x < x1 (sum of m/rho), m^2.
+double fluid_volume(const ProbeContext& ctx, double x0, double x1);
+
+// Rehbock's weir formula as quoted by Vischer & Hager (1998), SPEC section 6:
+//   q = (2/3) Cd sqrt(2 g) h0^(3/2),  Cd = 0.611 + 0.075 h0 / w.
+double rehbock_discharge(double h0, double w, double g);
+
+}  // namespace nappe

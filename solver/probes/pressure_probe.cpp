@@ -1,0 +1,388 @@
+// Pressure probes: `pressure` (generic: a list of points, on walls or in the fluid) and
+// `impact_pressure` (one wall point in the dam-break scaling, against a reference series:
+// Buchner 2002, sensor P1).
+//
+// Where a wall probe sits and how it is interpolated (the rule; nothing to move by hand when
+// Delta changes):
+//  1. The user gives the point ON the solid surface. It is snapped to the nearest exposed
+//     solid edge of the case (an edge shared by two solids is not exposed; the point must lie
+//     within Delta/2 of such an edge). The outward normal n is that edge's; at a vertex, the
+//     mean of the two edges' normals; or the one the user gives (`normals` / `normal`).
+//  2. The interpolation point is x_p = x_s + wall_offset * Delta * n, wall_offset = 1.5 by
+//     default: halfway between the first two fluid rows (the lattice starts them at Delta and
+//     2 Delta from a wall, and the hybrid wall keeps them there), where a kernel of width
+//     about Delta is nearly centred in the fluid and hardly reaches the empty half-cell at
+//     the wall. A multiple of Delta, so the probe converges to the wall as Delta -> 0; the
+//     error it leaves is dp/dn * 1.5 Delta (plus the kernel's own smoothing).
+//  3. Shepard-normalised SPH interpolation over FLUID particles only (wall particles carry a
+//     pressure extrapolated from the same fluid, so counting them would count the fluid
+//     twice), each fluid particle's pressure taken back to the wall point hydrostatically,
+//     as the Adami wall pressure of SPEC section 4 does:
+//         p(x_s) = sum_a [p_a + rho_a g.(x_s - x_a)] W(x_p - x_a) V_a / sum_a W(x_p - x_a) V_a
+//     (g = (0, -g): a fluid particle above the wall point adds rho_a g (y_a - y_s)).
+//     On a vertical wall the correction averages to almost nothing; on a floor it adds the
+//     rho g * 1.5 Delta of the offset. `hydrostatic_correction = false` drops it.
+//     p_a is the Tait pressure of rho_a (not the stored field, which after a step still
+//     holds the last Runge-Kutta stage's value).
+//  4. Wet or dry: where sum_a W V_a (the kernel's fluid coverage at x_p; about 0.92 at
+//     1.5 Delta from a wall in still water) is below `min_support` (default 0.5) the point is
+//     dry and reads p = 0 (gauge): a lone splash particle is not amplified by the Shepard
+//     division into a full pressure.
+// A point with `on_wall = false` is interpolated where it is given, without offset or
+// correction (a point inside the fluid).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "io/case_file.hpp"
+#include "kernels/kernels.hpp"
+#include "probes/probe.hpp"
+#include "probes/probes.hpp"
+
+namespace nappe {
+
+namespace {
+
+bool inside_any(const Case& c, double x, double y, double margin) {
+  for (const auto& s : c.solids)
+    if (s.shape.contains(x, y) && s.shape.distance_to_boundary(x, y) > margin) return true;
+  return false;
+}
+
+bool get_bool(const ProbeSpec& s, const std::string& k, bool dflt) {
+  auto it = s.params.find(k);
+  return it == s.params.end() ? dflt : std::get<bool>(it->second);
+}
+
+}  // namespace
+
+ProbePoint place_probe_point(const Case& c, double x, double y, double nx, double ny, bool on_wall,
+                             double wall_offset, const std::string& what) {
+  ProbePoint pt;
+  pt.xs = pt.xp = x;
+  pt.ys = pt.yp = y;
+  pt.on_wall = on_wall;
+  if (!on_wall) return pt;
+  const double dx = c.dx;
+  // Nearest exposed edge (the test the scene uses for its interface layer).
+  double best = INFINITY, sx = x, sy = y;
+  double mnx = 0, mny = 0;
+  for (const auto& sol : c.solids) {
+    const auto& v = sol.shape.v;
+    const std::size_t nv = v.size();
+    for (std::size_t e = 0; e < nv; ++e) {
+      const Vec2 a = v[e], b = v[(e + 1) % nv];
+      const double ex = b[0] - a[0], ey = b[1] - a[1], len2 = ex * ex + ey * ey;
+      if (len2 <= 0) continue;
+      const double len = std::sqrt(len2);
+      const double enx = ey / len, eny = -ex / len;  // outward for counter-clockwise polygons
+      const double s = std::clamp(((x - a[0]) * ex + (y - a[1]) * ey) / len2, 0.0, 1.0);
+      const double qx = a[0] + s * ex, qy = a[1] + s * ey;
+      if (inside_any(c, qx + 0.25 * dx * enx, qy + 0.25 * dx * eny, 0.1 * dx)) continue;  // not exposed
+      const double d = std::hypot(x - qx, y - qy);
+      if (d < best - 1e-9 * dx) {
+        best = d; sx = qx; sy = qy; mnx = enx; mny = eny;
+      } else if (d <= best + 1e-9 * dx) {  // a vertex: the mean of its edges' normals
+        mnx += enx; mny += eny;
+      }
+    }
+  }
+  if (!(best <= 0.5 * dx))
+    throw CaseError(fmt::format("{}: {}: the point ({}, {}) is {} from the nearest exposed solid surface; a wall probe "
+                                "point must lie on a solid surface (within dx/2 = {} m), or set on_wall = false",
+                                c.source_path, what, x, y, std::isfinite(best) ? fmt::format("{:.4g} m", best) : "far",
+                                0.5 * dx));
+  if (nx != 0 || ny != 0) { mnx = nx; mny = ny; }
+  const double nn = std::hypot(mnx, mny);
+  if (!(nn > 1e-12))
+    throw CaseError(fmt::format("{}: {}: no outward normal at ({}, {}); give one", c.source_path, what, x, y));
+  pt.xs = sx; pt.ys = sy; pt.nx = mnx / nn; pt.ny = mny / nn;
+  pt.xp = sx + wall_offset * dx * pt.nx;
+  pt.yp = sy + wall_offset * dx * pt.ny;
+  if (inside_any(c, pt.xp, pt.yp, 0.0))
+    throw CaseError(fmt::format("{}: {}: the interpolation point ({:.5g}, {:.5g}), {} dx off the wall at ({}, {}), lies "
+                                "inside a solid (a corner or a gap narrower than the offset); give the normal or move "
+                                "the point",
+                                c.source_path, what, pt.xp, pt.yp, wall_offset, x, y));
+  return pt;
+}
+
+PointPressure probe_pressure(const ProbeContext& ctx, const ProbePoint& pt, bool hydrostatic, double min_support) {
+  double num = 0, den = 0;
+  const bool corr = hydrostatic && pt.on_wall;
+  with_kernel(ctx.sp.kernel, ctx.sp.h, [&](const auto& kern) {
+    ctx.grid.for_each_candidate(pt.xp, pt.yp, [&](std::uint32_t j) {
+      if (ctx.ps.kind[j] != Kind::fluid) return;
+      const double ddx = pt.xp - ctx.ps.x[j], ddy = pt.yp - ctx.ps.y[j], r2 = ddx * ddx + ddy * ddy;
+      if (r2 >= kern.support2) return;
+      const double rho = ctx.ps.rho[j];
+      const double wv = kern.w_r2(r2) * ctx.ps.m[j] / rho;
+      double p = ctx.eos.tait_pressure(rho);
+      if (corr) p += rho * (ctx.sp.gx * (pt.xs - ctx.ps.x[j]) + ctx.sp.gy * (pt.ys - ctx.ps.y[j]));
+      num += p * wv;
+      den += wv;
+    });
+  });
+  PointPressure r;
+  r.support = den;
+  r.wet = den >= min_support && den > 0;
+  r.p = r.wet ? num / den : 0.0;
+  return r;
+}
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// `pressure`: p at each point at output times (probes.csv: <name>.p0, <name>.p1, ... in Pa);
+// metrics <name>.p<k>_max (largest over all steps), <name>.p<k>_final, and with
+// average = [t0, t1] the time mean <name>.p<k>_mean over that window (trapezoid over steps).
+class Pressure final : public Probe {
+ public:
+  Pressure(const ProbeSpec& s, const Case& c) : Probe(s) {
+    const auto xy = s.get_vec("points");
+    const auto nrm = s.get_vec("normals");
+    const std::string what = fmt::format("probe '{}'", s.name);
+    if (xy.empty() || xy.size() % 2)
+      throw CaseError(fmt::format("{}: {}: points must be [x0, y0, x1, y1, ...] (an even, non-zero count)", c.source_path, what));
+    if (!nrm.empty() && nrm.size() != xy.size())
+      throw CaseError(fmt::format("{}: {}: normals must give [nx, ny] for every point ([0, 0]: find it)", c.source_path, what));
+    hydro_ = get_bool(s, "hydrostatic_correction", true);
+    min_support_ = s.get("min_support", 0.5);
+    const bool on_wall = get_bool(s, "on_wall", true);
+    const double off = s.get("wall_offset", 1.5);
+    for (std::size_t k = 0; k < xy.size(); k += 2)
+      pts_.push_back(place_probe_point(c, xy[k], xy[k + 1], nrm.empty() ? 0 : nrm[k], nrm.empty() ? 0 : nrm[k + 1], on_wall,
+                                       off, fmt::format("{} point {}", what, k / 2)));
+    avg_ = s.get_vec("average");
+    if (!avg_.empty() && (avg_.size() != 2 || !(avg_[1] > avg_[0])))
+      throw CaseError(fmt::format("{}: {}: average must be [t0, t1] with t1 > t0", c.source_path, what));
+    const std::size_t n = pts_.size();
+    prev_.assign(n, 0.0); max_.assign(n, -INFINITY); integral_.assign(n, 0.0);
+  }
+  std::vector<std::string> columns() const override {
+    std::vector<std::string> c;
+    for (std::size_t k = 0; k < pts_.size(); ++k) c.push_back(fmt::format("p{}", k));
+    return c;
+  }
+  void sample(const ProbeContext& ctx, std::vector<double>& row) override {
+    std::vector<double> p = measure(ctx);
+    if (!have_prev_) observe(ctx.t, p);
+    row.insert(row.end(), p.begin(), p.end());
+  }
+  void after_step(const ProbeContext& ctx) override { observe(ctx.t, measure(ctx)); }
+  void finish(const ProbeContext& ctx, Metrics& m) override {
+    const std::vector<double> p = measure(ctx);
+    const double covered = avg_.empty() ? 0 : std::clamp(ctx.t, avg_[0], avg_[1]) - avg_[0];
+    for (std::size_t k = 0; k < pts_.size(); ++k) {
+      m[fmt::format("{}.p{}_max", name(), k)] = max_[k];
+      m[fmt::format("{}.p{}_final", name(), k)] = p[k];
+      if (!avg_.empty()) m[fmt::format("{}.p{}_mean", name(), k)] = covered > 0 ? integral_[k] / covered : NAN;
+    }
+  }
+  void write_files(const std::string& dir) const override {
+    std::ofstream out(std::filesystem::path(dir) / (name() + "_points.csv"));
+    out << "# probe points: the wall point given (snapped), its outward normal, the interpolation point\n";
+    out << "k,x_wall,y_wall,nx,ny,x_interp,y_interp\n";
+    for (std::size_t k = 0; k < pts_.size(); ++k)
+      out << fmt::format("{},{:.8g},{:.8g},{:.6g},{:.6g},{:.8g},{:.8g}\n", k, pts_[k].xs, pts_[k].ys, pts_[k].nx, pts_[k].ny,
+                         pts_[k].xp, pts_[k].yp);
+  }
+  std::vector<double> save_state() const override {
+    std::vector<double> s{have_prev_ ? 1.0 : 0.0, t_prev_};
+    for (std::size_t k = 0; k < pts_.size(); ++k) s.insert(s.end(), {prev_[k], max_[k], integral_[k]});
+    return s;
+  }
+  void load_state(const std::vector<double>& s) override {
+    if (s.size() != 2 + 3 * pts_.size()) return;
+    have_prev_ = s[0] != 0; t_prev_ = s[1];
+    for (std::size_t k = 0; k < pts_.size(); ++k) { prev_[k] = s[2 + 3 * k]; max_[k] = s[3 + 3 * k]; integral_[k] = s[4 + 3 * k]; }
+  }
+
+ private:
+  std::vector<double> measure(const ProbeContext& ctx) const {
+    std::vector<double> p;
+    for (const auto& pt : pts_) p.push_back(probe_pressure(ctx, pt, hydro_, min_support_).p);
+    return p;
+  }
+  void observe(double t, const std::vector<double>& p) {
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      max_[k] = std::max(max_[k], p[k]);
+      if (have_prev_ && !avg_.empty()) {  // trapezoid over [t_prev, t] clipped to the window
+        const double a = std::max(t_prev_, avg_[0]), b = std::min(t, avg_[1]);
+        if (b > a) {
+          const auto lin = [&](double s) { return prev_[k] + (p[k] - prev_[k]) * (s - t_prev_) / (t - t_prev_); };
+          integral_[k] += 0.5 * (lin(a) + lin(b)) * (b - a);
+        }
+      }
+      prev_[k] = p[k];
+    }
+    have_prev_ = true;
+    t_prev_ = t;
+  }
+  std::vector<ProbePoint> pts_;
+  bool hydro_ = true;
+  double min_support_ = 0.5;
+  std::vector<double> avg_, prev_, max_, integral_;
+  bool have_prev_ = false;
+  double t_prev_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------------
+// `impact_pressure`: one wall point, p* = p/(rho0 g H) against t* = t sqrt(g/H) (H: `height`,
+// default the water height), recorded after every step. Metrics, from the series smoothed by
+// a centred moving average of width `filter` (t*, default 0.05; it removes the particle-scale
+// acoustic noise of WCSPH, period ~ 3 Delta / c0 ~ 0.004 t* at H/Delta = 60, and leaves the
+// impact's rise, ~0.1 t*, alone):
+//   impact_time_star      first t* at which the smoothed p* rises through `onset` (default
+//                         0.1), crossing interpolated (the wall reads exactly 0 until water
+//                         reaches it). For the data, the crossing must also stay above onset
+//                         for `hold` (default 0.3 t*): the digitised record has pre-impact
+//                         sensor noise up to p* = 0.16 (t* = 0.55) and zigzags at the rise;
+//   first_peak_star       max p* from the impact to the plateau window's start;
+//   plateau_pressure_star mean p* over the window `plateau` = [3.5, 5.2] (raw series, trapezoid);
+//   second_peak_star, second_peak_time_star: max p* and its t* in `second_peak` = [5.4, 6.4].
+// With `reference` (a CSV of t*, p* beside the case), the same metrics of the data
+// (suffix _data; the data are sorted by t*, interpolated linearly, not smoothed) and
+// plateau_pressure_error = plateau_pressure_star / plateau_pressure_star_data - 1.
+class ImpactPressure final : public Probe {
+ public:
+  ImpactPressure(const ProbeSpec& s, const Case& c) : Probe(s) {
+    const std::string what = fmt::format("probe '{}'", s.name);
+    const auto xy = s.get_vec("point");
+    const auto n = s.get_vec("normal", {0.0, 0.0});
+    if (xy.size() != 2 || n.size() != 2)
+      throw CaseError(fmt::format("{}: {}: point (and normal) must be [x, y]", c.source_path, what));
+    pt_ = place_probe_point(c, xy[0], xy[1], n[0], n[1], true, s.get("wall_offset", 1.5), what);
+    hydro_ = get_bool(s, "hydrostatic_correction", true);
+    min_support_ = s.get("min_support", 0.5);
+    H_ = s.get("height", c.water_height());
+    pscale_ = 1.0 / (c.rho0 * c.gravity * H_);
+    tscale_ = std::sqrt(c.gravity / H_);
+    const std::string ref = s.get_str("reference", "");
+    if (!ref.empty()) {
+      data_ = read_reference_xy(c, ref, what);
+      std::stable_sort(data_.begin(), data_.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
+    }
+  }
+  std::vector<std::string> columns() const override { return {"t_star", "p_star"}; }
+  void sample(const ProbeContext& ctx, std::vector<double>& row) override {
+    const double p = pstar(ctx);
+    if (ts_.empty()) record(ctx.t, p);
+    row.insert(row.end(), {ctx.t * tscale_, p});
+  }
+  void after_step(const ProbeContext& ctx) override { record(ctx.t, pstar(ctx)); }
+  void finish(const ProbeContext&, Metrics& m) override {
+    filtered_ = smooth(ts_, ps_, spec_.get("filter", 0.05));
+    const double onset = spec_.get("onset", 0.1), hold = spec_.get("hold", 0.3);
+    const auto plat = spec_.get_vec("plateau", {3.5, 5.2}), sec = spec_.get_vec("second_peak", {5.4, 6.4});
+    const auto metrics = [&](const std::vector<double>& t, const std::vector<double>& raw, const std::vector<double>& f,
+                             const std::string& suffix) {
+      const double ti = onset_time(t, f, onset, suffix.empty() ? 0.0 : hold);
+      m["impact_time_star" + suffix] = ti;
+      m["first_peak_star" + suffix] = std::isfinite(ti) ? peak(t, f, ti, plat[0]).first : NAN;
+      m["plateau_pressure_star" + suffix] = mean(t, raw, plat[0], plat[1]);
+      const auto sp = peak(t, f, sec[0], sec[1]);
+      m["second_peak_star" + suffix] = sp.first;
+      m["second_peak_time_star" + suffix] = sp.second;
+    };
+    metrics(ts_, ps_, filtered_, "");
+    if (!data_.empty()) {
+      std::vector<double> t, p;
+      for (const auto& d : data_) { t.push_back(d[0]); p.push_back(d[1]); }
+      metrics(t, p, p, "_data");
+      m["plateau_pressure_error"] = m["plateau_pressure_star"] / m["plateau_pressure_star_data"] - 1.0;
+    }
+  }
+  void write_files(const std::string& dir) const override {
+    std::ofstream out(std::filesystem::path(dir) / (name() + "_series.csv"));
+    out << fmt::format("# p* = p/(rho0 g H), t* = t sqrt(g/H), H = {} m, every step; wall point ({:.6g}, {:.6g}), "
+                       "interpolated at ({:.6g}, {:.6g}); p_star_filtered: centred moving average over {} t*\n",
+                       H_, pt_.xs, pt_.ys, pt_.xp, pt_.yp, spec_.get("filter", 0.05));
+    out << "t_star,p_star,p_star_filtered\n";
+    for (std::size_t k = 0; k < ts_.size(); ++k)
+      out << fmt::format("{:.7g},{:.6g},{:.6g}\n", ts_[k], ps_[k], k < filtered_.size() ? filtered_[k] : NAN);
+  }
+  std::vector<double> save_state() const override {
+    std::vector<double> s(ts_);
+    s.insert(s.end(), ps_.begin(), ps_.end());
+    return s;
+  }
+  void load_state(const std::vector<double>& s) override {
+    const std::size_t n = s.size() / 2;
+    ts_.assign(s.begin(), s.begin() + n);
+    ps_.assign(s.begin() + n, s.begin() + 2 * n);
+  }
+
+ private:
+  double pstar(const ProbeContext& ctx) const { return probe_pressure(ctx, pt_, hydro_, min_support_).p * pscale_; }
+  void record(double t, double p) {
+    const double ts = t * tscale_;
+    if (!ts_.empty() && ts <= ts_.back()) return;
+    ts_.push_back(ts);
+    ps_.push_back(p);
+  }
+  // Cumulative trapezoid integral of the piecewise-linear series at time s.
+  static double integral_to(const std::vector<double>& t, const std::vector<double>& p, const std::vector<double>& P, double s) {
+    if (s <= t.front()) return (s - t.front()) * p.front();
+    if (s >= t.back()) return P.back() + (s - t.back()) * p.back();
+    const std::size_t i = std::upper_bound(t.begin(), t.end(), s) - t.begin() - 1;
+    const double w = t[i + 1] > t[i] ? (s - t[i]) / (t[i + 1] - t[i]) : 0.0;
+    const double ps = p[i] + w * (p[i + 1] - p[i]);
+    return P[i] + 0.5 * (p[i] + ps) * (s - t[i]);
+  }
+  static std::vector<double> cumulative(const std::vector<double>& t, const std::vector<double>& p) {
+    std::vector<double> P(t.size(), 0.0);
+    for (std::size_t i = 1; i < t.size(); ++i) P[i] = P[i - 1] + 0.5 * (p[i] + p[i - 1]) * (t[i] - t[i - 1]);
+    return P;
+  }
+  static std::vector<double> smooth(const std::vector<double>& t, const std::vector<double>& p, double w) {
+    if (t.size() < 2 || !(w > 0)) return p;
+    const auto P = cumulative(t, p);
+    std::vector<double> f(t.size());
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      const double a = std::max(t.front(), t[k] - 0.5 * w), b = std::min(t.back(), t[k] + 0.5 * w);
+      f[k] = b > a ? (integral_to(t, p, P, b) - integral_to(t, p, P, a)) / (b - a) : p[k];
+    }
+    return f;
+  }
+  static double mean(const std::vector<double>& t, const std::vector<double>& p, double a, double b) {
+    if (t.size() < 2 || t.back() < b) return NAN;  // the run (or data) must cover the window
+    const auto P = cumulative(t, p);
+    return (integral_to(t, p, P, b) - integral_to(t, p, P, a)) / (b - a);
+  }
+  static std::pair<double, double> peak(const std::vector<double>& t, const std::vector<double>& p, double a, double b) {
+    double best = NAN, at = NAN;
+    if (t.empty() || t.back() < b) return {best, at};
+    for (std::size_t k = 0; k < t.size(); ++k)
+      if (t[k] >= a && t[k] <= b && !(p[k] <= best)) { best = p[k]; at = t[k]; }
+    return {best, at};
+  }
+  static double onset_time(const std::vector<double>& t, const std::vector<double>& p, double onset, double hold) {
+    for (std::size_t k = 1; k < t.size(); ++k) {
+      if (!(p[k] > onset && p[k - 1] <= onset)) continue;
+      bool stays = true;
+      std::size_t j = k;
+      for (; j < t.size() && t[j] <= t[k] + hold; ++j)
+        if (p[j] <= onset) { stays = false; break; }
+      if (!stays || j == t.size()) continue;  // dips back, or the series ends within the hold
+      return t[k - 1] + (onset - p[k - 1]) / (p[k] - p[k - 1]) * (t[k] - t[k - 1]);
+    }
+    return NAN;
+  }
+
+  ProbePoint pt_;
+  bool hydro_ = true;
+  double min_support_ = 0.5, H_ = 1, pscale_ = 1, tscale_ = 1;
+  std::vector<std::array<double, 2>> data_;
+  std::vector<double> ts_, ps_, filtered_;
+};
+
+}  // namespace
+
+std::unique_ptr<Probe> make_pressure(const ProbeSpec& s, const Case& c) { return std::make_unique<Pressure>(s, c); }
+std::unique_ptr<Probe> make_impact_pressure(const ProbeSpec& s, const Case& c) { return std::make_unique<ImpactPressure>(s, c); }
+
+}  // namespace nappe

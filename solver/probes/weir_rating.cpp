@@ -1,0 +1,95 @@
+// The weir measured like a hydraulics lab (SPEC section 6): discharge per unit width both as
+// the SPH-interpolated integral of u dy through the crest section and as the rate at which
+// fluid volume accumulates downstream of the plate; the head h0 over the crest both at an
+// upstream gauge (where the surface is not drawn down) and from the reservoir's fluid volume;
+// Rehbock's q at the measured h0; a rating curve (t, h0, q, q_rehbock) over the whole run;
+// and the reservoir's pressure at its upstream wall against rho0 g (eta - y).
+#include <cmath>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "probes/measures.hpp"
+#include "probes/probes.hpp"
+
+namespace nappe {
+
+class WeirRating final : public Probe {
+ public:
+  using Probe::Probe;
+  std::vector<std::string> columns() const override {
+    return {"q_section", "q_volume", "h0_gauge", "h0_volume", "q_rehbock", "volume_downstream"};
+  }
+  void sample(const ProbeContext& ctx, std::vector<double>& row) override {
+    const double w = spec_.get("crest", 0), g = ctx.c.gravity;
+    const auto res = spec_.get_vec("reservoir");
+    const double q = section_discharge(ctx, spec_.get("section_x", 0), w);
+    const double vol = fluid_volume(ctx, spec_.get("plate_x", 0), INFINITY);
+    const double q_vol = samples_.empty() || ctx.t <= samples_.back().t ? NAN : (vol - samples_.back().vol) / (ctx.t - samples_.back().t);
+    const double eta = free_surface_elevation(ctx, spec_.get("gauge_x", 0), w, INFINITY);
+    const double h0 = eta - w;
+    const double h0v = fluid_volume(ctx, res[0], res[1]) / (res[1] - res[0]) - w;
+    const double qr = rehbock_discharge(h0, w, g);
+    samples_.push_back({ctx.t, q, q_vol, h0, h0v, qr, vol});
+    row.insert(row.end(), {q, q_vol, h0, h0v, qr, vol});
+  }
+  void finish(const ProbeContext& ctx, Metrics& m) override {
+    const double t1 = ctx.t, t0 = t1 - spec_.get("window", 0.1);
+    double sq = 0, sh = 0, shv = 0;
+    int n = 0;
+    const Sample* first = nullptr;
+    for (const auto& s : samples_)
+      if (s.t >= t0 - 1e-12) {
+        if (!first) first = &s;
+        sq += s.q; sh += s.h0; shv += s.h0v; ++n;
+      }
+    const double w = spec_.get("crest", 0);
+    const double q = n ? sq / n : NAN, h0 = n ? sh / n : NAN;
+    const double q_vol = first && first->t < t1 ? (samples_.back().vol - first->vol) / (t1 - first->t) : NAN;
+    const double qr = rehbock_discharge(h0, w, ctx.c.gravity);
+    m["q"] = q;
+    m["q_volume"] = q_vol;
+    m["q_methods_difference"] = q / q_vol - 1.0;
+    m["h0"] = h0;
+    m["h0_volume"] = n ? shv / n : NAN;
+    m["q_rehbock"] = qr;
+    m["q_error"] = q / qr - 1.0;
+    if (spec_.params.count("q_reference")) m["q_reference_error"] = q / spec_.get("q_reference", 1) - 1.0;
+    m["reservoir_pressure_error"] = reservoir_pressure_error(ctx);
+  }
+  void write_files(const std::string& dir) const override {
+    std::ofstream out(dir + "/rating.csv");
+    out << "t,h0,q,q_rehbock,q_volume,h0_volume\n";
+    for (const auto& s : samples_)
+      out << fmt::format("{:.6g},{:.6g},{:.6g},{:.6g},{:.6g},{:.6g}\n", s.t, s.h0, s.q, s.qr, s.qv, s.h0v);
+  }
+
+ private:
+  // L2 of p - rho0 g (eta - y) over a column 1.5 dx inside the upstream wall, divided by
+  // rho0 g (eta - floor); eta is the free surface on the same line.
+  double reservoir_pressure_error(const ProbeContext& ctx) const {
+    const double dx = ctx.c.dx, x = spec_.get("wall_x", 0) + 1.5 * dx, floor = spec_.get("floor", 0);
+    const double eta = free_surface_elevation(ctx, x, floor, INFINITY);
+    if (!std::isfinite(eta) || eta - floor < 4 * dx) return NAN;
+    const double scale = ctx.c.rho0 * ctx.c.gravity * (eta - floor);
+    double s = 0;
+    int n = 0;
+    for (double y = floor + 1.5 * dx; y <= eta - 1.5 * dx; y += dx) {
+      double p;
+      if (!interpolate_fluid(ctx, x, y, ctx.ps.p, p)) continue;
+      const double e = p - ctx.c.rho0 * ctx.c.gravity * (eta - y);
+      s += e * e;
+      ++n;
+    }
+    return n ? std::sqrt(s / n) / scale : NAN;
+  }
+  struct Sample { double t, q, qv, h0, h0v, qr, vol; };
+  std::vector<Sample> samples_;
+};
+
+std::unique_ptr<Probe> make_weir_rating(const ProbeSpec& s) {
+  if (s.get_vec("reservoir").size() != 2) throw std::invalid_argument("weir_rating: reservoir needs [x0, x1]");
+  return std::make_unique<WeirRating>(s);
+}
+
+}  // namespace nappe

@@ -1,0 +1,245 @@
+#include "run/checkpoint.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
+
+#include <fmt/format.h>
+
+#include "io/case_file.hpp"
+
+namespace nappe {
+
+namespace {
+
+constexpr char kMagic[8] = {'N', 'A', 'P', 'P', 'E', 'R', 'S', 'T'};
+constexpr std::uint32_t kFormatVersion = 1;
+
+// Every field of Particles is saved below: a new field must be added there (and the format
+// version bumped), or a resumed run would silently lose it.
+static_assert(sizeof(Particles) == 12 * sizeof(std::vector<double>),
+              "Particles gained or lost a field: update write_checkpoint/read_checkpoint");
+
+std::uint64_t fnv1a(const char* data, std::size_t n) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (std::size_t i = 0; i < n; ++i) {
+    h ^= static_cast<unsigned char>(data[i]);
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+// Appends raw values to a byte buffer.
+struct Out {
+  std::string buf;
+  template <class T>
+  void pod(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    buf.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    pod<std::uint64_t>(v.size());
+    buf.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  void str(const std::string& s) {
+    pod<std::uint64_t>(s.size());
+    buf.append(s);
+  }
+};
+
+// Reads them back, every length checked against what is left of the file.
+struct In {
+  const std::string& buf;
+  std::size_t pos;
+  std::size_t end;
+  const std::string& path;
+  [[noreturn]] void fail(const std::string& what) const { throw CaseError(fmt::format("{}: {}", path, what)); }
+  void need(std::size_t n) const {
+    if (n > end - pos) fail("truncated restart file");
+  }
+  template <class T>
+  T pod() {
+    need(sizeof(T));
+    T v;
+    std::memcpy(&v, buf.data() + pos, sizeof v);
+    pos += sizeof v;
+    return v;
+  }
+  template <class T>
+  std::vector<T> vec() {
+    const auto n = pod<std::uint64_t>();
+    if (n > (end - pos) / sizeof(T)) fail("truncated restart file");
+    std::vector<T> v(n);
+    std::memcpy(v.data(), buf.data() + pos, n * sizeof(T));
+    pos += n * sizeof(T);
+    return v;
+  }
+  std::string str() {
+    const auto n = pod<std::uint64_t>();
+    need(n);
+    std::string s = buf.substr(pos, n);
+    pos += n;
+    return s;
+  }
+};
+
+void put_particles(Out& o, const Particles& ps) {
+  for (const auto* f : {&ps.x, &ps.y, &ps.u, &ps.v, &ps.rho, &ps.m, &ps.p, &ps.nx, &ps.ny}) o.vec(*f);
+  o.vec(ps.kind);
+  o.vec(ps.id);
+  o.vec(ps.penetrated);
+}
+
+Particles get_particles(In& in) {
+  Particles ps;
+  for (auto* f : {&ps.x, &ps.y, &ps.u, &ps.v, &ps.rho, &ps.m, &ps.p, &ps.nx, &ps.ny}) *f = in.vec<double>();
+  ps.kind = in.vec<Kind>();
+  ps.id = in.vec<std::uint32_t>();
+  ps.penetrated = in.vec<std::uint8_t>();
+  const std::size_t n = ps.x.size();
+  for (std::size_t s : {ps.y.size(), ps.u.size(), ps.v.size(), ps.rho.size(), ps.m.size(), ps.p.size(), ps.nx.size(),
+                        ps.ny.size(), ps.kind.size(), ps.id.size(), ps.penetrated.size()})
+    if (s != n) in.fail("corrupt restart file: particle fields of different lengths");
+  for (Kind k : ps.kind)
+    if (static_cast<unsigned>(k) > static_cast<unsigned>(Kind::wall_dummy)) in.fail("corrupt restart file: bad particle kind");
+  return ps;
+}
+
+}  // namespace
+
+std::uint64_t case_fingerprint(const Case& c) {
+  const std::string text = resolved_toml(c);
+  return fnv1a(text.data(), text.size());
+}
+
+std::string restart_path(const std::string& dir) { return (std::filesystem::path(dir) / "restart.bin").string(); }
+
+void write_checkpoint(const std::string& path, const Checkpoint& ck) {
+  Out o;
+  o.buf.append(kMagic, sizeof kMagic);
+  o.pod(kFormatVersion);
+  o.pod(ck.case_fingerprint);
+  o.pod(ck.t);
+  o.pod<std::int64_t>(ck.step);
+  o.pod(ck.next_event);
+  o.pod<std::int64_t>(ck.lost);
+  o.pod<std::int64_t>(ck.penetrated);
+  o.pod(ck.max_dev_seen);
+  o.pod(ck.dt_min);
+  o.pod(ck.dt_max);
+  o.pod(ck.pairs);
+  o.pod(ck.evaluations);
+  o.pod(ck.csv_bytes);
+  o.pod<std::uint64_t>(ck.snapshots.size());
+  for (const auto& [t, name] : ck.snapshots) {
+    o.pod(t);
+    o.str(name);
+  }
+  o.pod<std::uint64_t>(ck.probe_states.size());
+  for (const auto& s : ck.probe_states) o.vec(s);
+  put_particles(o, ck.particles);
+  o.pod(fnv1a(o.buf.data(), o.buf.size()));
+
+  const std::string tmp = path + ".tmp";
+  FILE* f = std::fopen(tmp.c_str(), "wb");
+  if (!f) throw std::runtime_error(fmt::format("cannot write {}: {}", tmp, std::strerror(errno)));
+  bool ok = std::fwrite(o.buf.data(), 1, o.buf.size(), f) == o.buf.size();
+  ok = std::fflush(f) == 0 && ok;
+  ok = ::fsync(::fileno(f)) == 0 && ok;
+  ok = std::fclose(f) == 0 && ok;
+  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(tmp.c_str());
+    throw std::runtime_error(fmt::format("cannot write {}: {}", path, why));
+  }
+  // Make the rename itself durable.
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+
+Checkpoint read_checkpoint(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw CaseError(fmt::format("{}: cannot open the restart file (was the run started with --checkpoint-every, "
+                                         "or interrupted?)", path));
+  std::stringstream ss;
+  ss << file.rdbuf();
+  const std::string buf = ss.str();
+  In in{buf, 0, buf.size(), path};
+  if (buf.size() < sizeof kMagic + sizeof kFormatVersion + sizeof(std::uint64_t) ||
+      std::memcmp(buf.data(), kMagic, sizeof kMagic) != 0)
+    in.fail("not a nappe restart file");
+  in.end = buf.size() - sizeof(std::uint64_t);
+  std::uint64_t stored;
+  std::memcpy(&stored, buf.data() + in.end, sizeof stored);
+  if (stored != fnv1a(buf.data(), in.end)) in.fail("corrupt restart file (checksum mismatch): it was cut short or altered");
+  in.pos = sizeof kMagic;
+  const auto version = in.pod<std::uint32_t>();
+  if (version != kFormatVersion)
+    in.fail(fmt::format("restart file of format version {}, this nappe reads version {}", version, kFormatVersion));
+  Checkpoint ck;
+  ck.case_fingerprint = in.pod<std::uint64_t>();
+  ck.t = in.pod<double>();
+  ck.step = static_cast<long>(in.pod<std::int64_t>());
+  ck.next_event = in.pod<std::uint64_t>();
+  ck.lost = static_cast<long>(in.pod<std::int64_t>());
+  ck.penetrated = static_cast<long>(in.pod<std::int64_t>());
+  ck.max_dev_seen = in.pod<double>();
+  ck.dt_min = in.pod<double>();
+  ck.dt_max = in.pod<double>();
+  ck.pairs = in.pod<std::uint64_t>();
+  ck.evaluations = in.pod<std::uint64_t>();
+  ck.csv_bytes = in.pod<std::uint64_t>();
+  const auto n_snap = in.pod<std::uint64_t>();
+  for (std::uint64_t k = 0; k < n_snap; ++k) {
+    const double t = in.pod<double>();
+    ck.snapshots.emplace_back(t, in.str());
+  }
+  const auto n_probes = in.pod<std::uint64_t>();
+  for (std::uint64_t k = 0; k < n_probes; ++k) ck.probe_states.push_back(in.vec<double>());
+  ck.particles = get_particles(in);
+  if (in.pos != in.end) in.fail("corrupt restart file: trailing bytes");
+  return ck;
+}
+
+Checkpoint load_for_resume(const Case& c, const std::string& dir, std::size_t n_events, std::size_t n_probes) {
+  const std::string path = restart_path(dir);
+  try {
+    Checkpoint ck = read_checkpoint(path);
+    const auto fail = [&](const std::string& what) { throw CaseError(fmt::format("{}: {}", path, what)); };
+    if (ck.case_fingerprint != case_fingerprint(c))
+      fail("was written for another configuration (case file, --dx, --t-end or --set differ); resume with the "
+           "same case and options, or start afresh without --resume");
+    if (ck.next_event > n_events || ck.probe_states.size() != n_probes)
+      fail("does not match this case's output events or probes");
+    return ck;
+  } catch (const CaseError& e) {
+    throw CaseError(fmt::format("{}: --resume: {}", c.source_path, e.what()));
+  }
+}
+
+void cut_file(const Case& c, const std::string& path, std::uint64_t bytes) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  if (ec) throw CaseError(fmt::format("{}: --resume: {} is missing or unreadable", c.source_path, path));
+  if (size < bytes)
+    throw CaseError(fmt::format("{}: --resume: {} holds {} bytes, fewer than the {} the restart file expects",
+                                c.source_path, path, size, bytes));
+  std::filesystem::resize_file(path, bytes, ec);
+  if (ec) throw CaseError(fmt::format("{}: --resume: cannot cut {} back to {} bytes: {}", c.source_path, path, bytes, ec.message()));
+}
+
+}  // namespace nappe

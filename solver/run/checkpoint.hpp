@@ -1,0 +1,57 @@
+#pragma once
+// Restart files (run folder/restart.bin): everything the time loop needs to continue a run so
+// that it ends bit for bit where the uninterrupted run would have (at the same thread count):
+// the whole particle store in its current order (the order fixes the summation order of the
+// pair loop), time, step, the next output event, the run's counters and extremes, the VTK
+// series so far, the length of probes.csv, and the memory of every probe.
+//
+// Format: "NAPPERST", a format version, the payload in native byte order (little-endian
+// machines), and an FNV-1a checksum of all that. Written atomically: a temporary file,
+// flushed and fsync'ed, then renamed over the old one (and the folder fsync'ed), so that a
+// crash or a kill while writing leaves the previous restart file intact.
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "io/case.hpp"
+#include "particles/particles.hpp"
+
+namespace nappe {
+
+struct Checkpoint {
+  std::uint64_t case_fingerprint = 0;  // of the resolved configuration: resume only the same case
+  double t = 0;
+  long step = 0;
+  std::uint64_t next_event = 0;        // index into the run's sorted event times
+  long lost = 0, penetrated = 0;
+  double max_dev_seen = 0, dt_min = std::numeric_limits<double>::infinity(), dt_max = 0;
+  std::uint64_t pairs = 0, evaluations = 0;
+  std::uint64_t csv_bytes = 0;         // probes.csv is cut back to this length on resume
+  std::vector<std::pair<double, std::string>> snapshots;  // the VTK series written so far
+  std::vector<std::vector<double>> probe_states;          // Probe::save_state(), in case order
+  Particles particles;
+};
+
+// Fingerprint of a case's resolved configuration (every default filled in).
+std::uint64_t case_fingerprint(const Case& c);
+
+// The restart file of a run folder: DIR/restart.bin.
+std::string restart_path(const std::string& dir);
+
+// Writes `path` atomically; throws std::runtime_error when it cannot.
+void write_checkpoint(const std::string& path, const Checkpoint& ck);
+
+// Reads `path`; throws CaseError naming the file when it is missing, truncated, corrupt or of
+// another format version.
+Checkpoint read_checkpoint(const std::string& path);
+
+// For `--resume`: reads DIR/restart.bin and checks that it belongs to this case (same resolved
+// configuration, events and probes); throws CaseError naming the case file and the restart file.
+Checkpoint load_for_resume(const Case& c, const std::string& dir, std::size_t n_events, std::size_t n_probes);
+
+// Cuts a file (probes.csv) back to `bytes`, the length it had at the checkpoint.
+void cut_file(const Case& c, const std::string& path, std::uint64_t bytes);
+
+}  // namespace nappe

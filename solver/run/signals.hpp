@@ -1,0 +1,29 @@
+#pragma once
+// Clean interruption of a run. SIGINT and SIGTERM only set a flag; the time loop looks at it
+// after every step, writes a restart file there and ends with exit code 5 (kInterrupted), so
+// that `nappe run ... --resume` continues exactly where it stopped. A second signal of the
+// same kind gets the default action (the handler is one-shot): a second Ctrl-C kills at once.
+#include <string>
+
+namespace nappe {
+
+// Installs the handlers for its lifetime and restores the previous ones afterwards.
+class StopSignals {
+ public:
+  StopSignals();
+  ~StopSignals();
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+};
+
+// The signal that asked the run to stop (SIGINT, SIGTERM), or 0.
+int stop_signal();
+// Why the run stopped, for its diagnosis: "stopped by SIGTERM", ...
+std::string stop_reason();
+
+// Testing hook: the environment variable NAPPE_STOP_AFTER_STEPS=N makes the loop stop at
+// the end of step N exactly as if a signal had arrived then (a deterministic interruption
+// for the restart tests). 0 when unset or invalid.
+long stop_after_steps();
+
+}  // namespace nappe
