@@ -1,5 +1,5 @@
-// `nappe study FILE [--jobs N] [--out DIR] [--pool DIR] [--threads N] [--force] [--dry-run]
-//                   [--skip-missing] [--quiet]`
+// `nappe study FILE [--jobs N] [--out DIR] [--pool DIR] [--adopt DIR]... [--threads N] [--force]
+//                   [--dry-run] [--skip-missing] [--quiet]`
 // Runs a study file (solver/harness/study_spec.hpp describes the format) through `nappe run`
 // child processes and writes study.csv, study.json (and convergence.json or critical_cfl.json)
 // into --out. Exit codes: 0 every run gave a result, 1 some run could not run, 2 bad study
@@ -32,6 +32,9 @@ const bool registered = register_command([](CLI::App& app) {
   sub->add_option("--out", args->opt.out, "study folder (default runs/studies/<study name>)");
   sub->add_option("--pool", args->opt.pool, "folder of the run folders (default <out>/runs; share it to reuse runs)");
   sub->add_option("--threads", args->opt.threads, "threads per run (default cores / jobs)")->check(CLI::Range(1, 1024));
+  sub->add_option("--adopt", args->opt.adopt, "a folder of other run folders (e.g. build/runs-ctest): one with the same "
+                                               "inputs hash is used instead of a new run (repeatable)")
+      ->allow_extra_args(false);
   sub->add_flag("--force", args->opt.force, "rerun even the runs whose inputs are unchanged");
   sub->add_flag("--dry-run", args->opt.dry_run, "list the runs and which would be reused; run nothing");
   sub->add_flag("--skip-missing", args->skip_missing, "exit 77 (skip) when the study's case does not exist yet");

@@ -10,6 +10,8 @@
 
 #include <fmt/format.h>
 
+#include "io/case_file.hpp"
+
 namespace nappe::harness {
 
 namespace fs = std::filesystem;
@@ -17,6 +19,7 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kStepFactor = 20;  // step budget of a trial over the steps its CFL number asks for
 
 double metric(const nlohmann::json& summary, const char* name) {
   if (!summary.is_object() || !summary.contains("metrics")) return kNaN;
@@ -67,8 +70,18 @@ void energy_from_probes(const fs::path& csv, double& ratio, double& max_dev) {
 
 Outcome classify(const RunResult& r, const CriticalCflSpec& spec) {
   Outcome o;
+  if (r.timed_out || r.stalled) {  // the time step collapsed or the run crawled: a failure of the method
+    o.outcome = "stalled";
+    o.reasons = {"stalled", r.message};
+    return o;
+  }
+  if (r.exit_code == 1 || r.exit_code > 128) {  // internal error or a crash while the state ran away
+    o.outcome = "crashed";
+    o.reasons = {"crashed", r.message.empty() ? fmt::format("exit code {}", r.exit_code) : r.message};
+    return o;
+  }
   if (r.status == "error" || r.status == "interrupted" || r.status == "pending" || !r.summary.is_object()) {
-    o.outcome = r.status == "pending" ? "pending" : "error";
+    o.outcome = r.status == "pending" ? "pending" : "error";  // bad input: not a stability result
     o.reasons.push_back(r.message.empty() ? "no summary.json" : r.message);
     return o;
   }
@@ -101,6 +114,14 @@ std::vector<CriticalCflResult> critical_cfl(const StudySpec& spec, const std::ve
     q.overrides = variants[v].overrides;
     q.overrides.push_back(fmt::format("scheme.cfl={:.17g}", cfl));
     q.label = fmt::format("{}{}cfl={:.4g}", variants[v].label, variants[v].label.empty() ? "" : ", ", cfl);
+    // Step budget: kStepFactor x the steps the CFL condition alone asks for (t_end c0 / (cfl h));
+    // a run that needs more has a collapsed time step (the velocity-limited dt of a run-away state).
+    try {
+      const Case c = load_case(q.case_path, q.overrides);
+      q.step_budget = long(kStepFactor * c.t_end * c.effective_c0() / (c.effective_cfl() * c.h())) + 1000;
+    } catch (const std::exception&) {
+      q.step_budget = 0;  // the runner reports the bad input
+    }
     return q;
   };
   for (int round = 0;; ++round) {

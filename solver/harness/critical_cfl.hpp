@@ -3,8 +3,10 @@
 // scheme.cfl between a bracket [low, high], each trial a full run to the study's fixed t_end.
 // A trial fails when the run blew up (exit code 4), lost a particle, let one into a wall,
 // let the density deviate by more than max_density_deviation, or let the kinetic energy grow
-// (max over the second half of probes.csv / max over the first half > energy_growth). The
-// failure mode recorded is the first of those that holds at the smallest failing CFL.
+// (max over the second half of probes.csv / max over the first half > energy_growth), or when
+// the run crashed (internal error, signal) or stalled (the time step collapsed: it needed more
+// than 20x the steps its CFL number asks for, or was still running after max_seconds). The failure mode recorded is the first of those that holds at the
+// smallest failing CFL.
 #include <string>
 #include <vector>
 
@@ -14,7 +16,8 @@
 namespace nappe::harness {
 
 struct Outcome {
-  std::string outcome;                 // stable | blew_up | lost | penetrated | density | energy | error
+  std::string outcome;                 // stable | blew_up | lost | penetrated | density | energy |
+                                       // crashed | stalled, or error (could not run: bad input)
   std::vector<std::string> reasons;    // every failure criterion that holds
   double density_deviation = 0;        // max |rho/rho0 - 1| seen
   double energy_ratio = 0;             // KE growth ratio (see above)

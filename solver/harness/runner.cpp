@@ -3,18 +3,20 @@
 #include "harness/runner.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sched.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -61,6 +63,20 @@ std::string last_line(const fs::path& p) {
   return last;
 }
 
+// The resolved TOML without its comment lines (the first names the source path: not an input).
+std::string strip_comments(std::istream& in) {
+  std::string line, text;
+  while (std::getline(in, line))
+    if (line.rfind("#", 0) != 0) text += line + "\n";
+  return text;
+}
+
+// What the inputs hash is taken of: the resolved case and the solver's version and commit.
+std::string resolved_text(const Case& c) {
+  std::istringstream in(resolved_toml(c));
+  return strip_comments(in) + fmt::format("# nappe {} {}\n", kVersion, kGitCommit);
+}
+
 int exit_code_of(const std::string& status) {
   return status == "completed" ? 0 : status == "blew_up" ? 4 : status == "interrupted" ? 5 : 1;
 }
@@ -78,12 +94,13 @@ std::vector<std::string> child_environment() {
   return env;
 }
 
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
+pid_t spawn(const std::vector<std::string>& args, const fs::path& log, const std::vector<std::string>& extra_env) {
   std::vector<char*> argv, envp;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   static const std::vector<std::string> env = child_environment();
   for (const auto& e : env) envp.push_back(const_cast<char*>(e.c_str()));
+  for (const auto& e : extra_env) envp.push_back(const_cast<char*>(e.c_str()));
   envp.push_back(nullptr);
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
@@ -95,6 +112,22 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& log) {
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) throw std::runtime_error(fmt::format("cannot start {}: {}", args[0], std::strerror(rc)));
   return pid;
+}
+
+// CPU seconds a running child has used (user + system, from /proc/<pid>/stat), -1 if unknown.
+double child_cpu_seconds(pid_t pid) {
+  std::ifstream in(fmt::format("/proc/{}/stat", pid));
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto close = stat.rfind(')');  // the command name may hold spaces
+  if (close == std::string::npos) return -1;
+  std::istringstream rest(stat.substr(close + 2));
+  std::string field;
+  double utime = -1, stime = -1;
+  for (int k = 3; rest >> field; ++k) {  // fields 14 and 15 (1-based): utime, stime in clock ticks
+    if (k == 14) utime = std::atof(field.c_str());
+    if (k == 15) { stime = std::atof(field.c_str()); break; }
+  }
+  return utime < 0 || stime < 0 ? -1 : (utime + stime) / double(sysconf(_SC_CLK_TCK));
 }
 
 // Fills r from the folder's summary.json (after a run or for a reuse).
@@ -120,12 +153,14 @@ int available_cores() {
 }
 
 std::string resolved_inputs(const RunRequest& r) {
-  const Case c = load_case(r.case_path, r.overrides);
-  std::istringstream in(resolved_toml(c));
-  std::string line, text;
-  while (std::getline(in, line))
-    if (line.rfind("#", 0) != 0) text += line + "\n";  // the comment names the source path: not an input
-  return text + fmt::format("# nappe {} {}\n", kVersion, kGitCommit);
+  return resolved_text(load_case(r.case_path, r.overrides));
+}
+
+std::string folder_hash(const std::string& folder) {
+  const nlohmann::json s = read_json(fs::path(folder) / "summary.json");
+  std::ifstream in(fs::path(folder) / "case.toml");
+  if (!s.is_object() || !in) return "";
+  return inputs_hash(strip_comments(in) + fmt::format("# nappe {} {}\n", s.value("version", ""), s.value("commit", "")));
 }
 
 std::string inputs_hash(const std::string& text) {
@@ -149,6 +184,23 @@ std::vector<RunResult> run_all(const std::vector<RunRequest>& reqs, const Runner
     std::fflush(stdout);
   };
 
+  // Run folders elsewhere (--adopt) by inputs hash: completed or blown-up runs only.
+  std::map<std::string, std::string> adoptable;
+  for (const auto& top : opt.adopt) {
+    std::error_code ec;
+    for (auto it = fs::recursive_directory_iterator(top, ec); !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
+      if (it.depth() > 3) { it.disable_recursion_pending(); continue; }
+      if (!it->is_regular_file() || it->path().filename() != "summary.json") continue;
+      const std::string folder = it->path().parent_path().string();
+      const nlohmann::json sm = read_json(it->path());
+      const std::string st = sm.is_object() ? sm.value("status", "") : "";
+      if (st == "completed" || st == "blew_up") {
+        const std::string h = folder_hash(folder);
+        if (!h.empty()) adoptable.emplace(h, folder);
+      }
+    }
+  }
+
   // 1. Resolve every request: hash, folder, reuse; estimate the cost of the others.
   std::vector<std::pair<double, std::size_t>> todo;  // (estimated cost, index)
   std::vector<std::string> texts(reqs.size());
@@ -157,7 +209,7 @@ std::vector<RunResult> run_all(const std::vector<RunRequest>& reqs, const Runner
     Case c;
     try {
       c = load_case(reqs[i].case_path, reqs[i].overrides);
-      texts[i] = resolved_inputs(reqs[i]);
+      texts[i] = resolved_text(c);
     } catch (const std::exception& e) {
       r.status = "error";
       r.exit_code = 2;
@@ -169,14 +221,33 @@ std::vector<RunResult> run_all(const std::vector<RunRequest>& reqs, const Runner
     r.folder = (fs::absolute(opt.pool) / (c.name + "-" + r.hash)).string();
     const fs::path dir(r.folder);
     const nlohmann::json inputs = read_json(dir / "study_inputs.json");
-    if (!opt.force && inputs.is_object() && inputs.value("hash", "") == r.hash && fs::exists(dir / "summary.json")) {
+    if (!opt.force && inputs.is_object() && inputs.value("hash", "") == r.hash) {
+      // Reuse a result: a summary that completed or blew up; a crash (internal error, signal);
+      // a run stopped at a time limit at least as long as this one's.
+      nlohmann::json last = read_json(dir / "harness_result.json");
+      if (!last.is_object()) last = nlohmann::json::object();
       read_back(r);
-      if (r.status == "completed" || r.status == "blew_up") {
+      const int code = last.value("exit_code", -1);
+      const bool timed_out = last.value("timed_out", false) && opt.timeout_s > 0 && last.value("timeout_s", 0.0) >= opt.timeout_s;
+      const bool stalled = last.value("stalled", false) && last.value("step_budget", 0L) == reqs[i].step_budget;
+      const bool crashed = r.status == "error" && (code == 1 || code > 128) && !last.value("timed_out", false);
+      if (r.status == "completed" || r.status == "blew_up" || crashed || timed_out || stalled) {
         r.reused = true;
-        r.exit_code = exit_code_of(r.status);
+        r.exit_code = crashed || timed_out || stalled ? code : exit_code_of(r.status);
+        r.timed_out = timed_out;
+        r.stalled = stalled;
+        if (timed_out || stalled) { r.status = timed_out ? "timed_out" : "stalled"; r.message = last.value("message", r.message); }
         report(i);
         continue;
       }
+    }
+    if (auto a = adoptable.find(r.hash); a != adoptable.end() && !opt.force) {
+      r.folder = fs::absolute(a->second).string();
+      read_back(r);
+      r.reused = true;
+      r.exit_code = exit_code_of(r.status);
+      report(i);
+      continue;
     }
     if (opt.dry_run) { r.status = "pending"; r.message.clear(); report(i); continue; }
     // particles x steps: N t_end c0 / (cfl h)
@@ -184,7 +255,8 @@ std::vector<RunResult> run_all(const std::vector<RunRequest>& reqs, const Runner
   }
   // 2. Run them, the most expensive first (so that a long run does not start last).
   std::stable_sort(todo.begin(), todo.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
+  std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;  // index, start
+  std::map<pid_t, Clock::time_point> killed;                            // when SIGTERM was sent
   std::size_t next = 0;
   while (next < todo.size() || !running.empty()) {
     while (next < todo.size() && int(running.size()) < std::max(1, opt.jobs)) {
@@ -199,10 +271,26 @@ std::vector<RunResult> run_all(const std::vector<RunRequest>& reqs, const Runner
       std::vector<std::string> args{exe, "run", reqs[i].case_path, "--out", out[i].folder, "--quiet", "--threads",
                                     std::to_string(opt.threads)};
       for (const auto& o : reqs[i].overrides) { args.push_back("--set"); args.push_back(o); }
-      running[spawn(args, dir / "run.log")] = {i, Clock::now()};
+      std::vector<std::string> env;
+      if (reqs[i].step_budget > 0) env.push_back(fmt::format("NAPPE_STOP_AFTER_STEPS={}", reqs[i].step_budget));
+      running[spawn(args, dir / "run.log", env)] = {i, Clock::now()};
     }
     int wstatus = 0;
-    const pid_t pid = waitpid(-1, &wstatus, 0);
+    const pid_t pid = waitpid(-1, &wstatus, opt.timeout_s > 0 ? WNOHANG : 0);
+    if (pid == 0) {  // none finished: stop the runs over their CPU time, then look again shortly
+      const auto now = Clock::now();
+      for (auto& [p, job] : running) {
+        RunResult& r = out[job.first];
+        if (!r.timed_out) {
+          const double cpu = child_cpu_seconds(p);  // CPU, not wall: a loaded machine is no reason to stop
+          if (cpu > opt.timeout_s) { r.timed_out = true; kill(p, SIGTERM); killed[p] = now; }
+        } else if (std::chrono::duration<double>(now - killed[p]).count() > 10) {
+          kill(p, SIGKILL);  // it did not stop within 10 s of SIGTERM
+        }
+      }
+      usleep(100000);
+      continue;
+    }
     if (pid < 0) {
       if (errno == EINTR) continue;
       throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
@@ -215,6 +303,19 @@ std::vector<RunResult> run_all(const std::vector<RunRequest>& reqs, const Runner
     r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     r.exit_code = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus);
     read_back(r);
+    if (r.timed_out) {
+      r.status = "timed_out";
+      r.message = fmt::format("stopped by the harness after {:g} s of CPU (the study's limit); {}", opt.timeout_s, r.message);
+    }
+    if (reqs[i].step_budget > 0 && r.status == "interrupted" && r.message.find("NAPPE_STOP_AFTER_STEPS") != std::string::npos) {
+      r.stalled = true;
+      r.status = "stalled";
+      r.message = fmt::format("still short of t_end after {} steps (the study's budget): the time step collapsed", reqs[i].step_budget);
+    }
+    const nlohmann::json res{{"exit_code", r.exit_code}, {"timed_out", r.timed_out}, {"timeout_s", opt.timeout_s},
+                             {"stalled", r.stalled}, {"step_budget", reqs[i].step_budget}, {"seconds", r.seconds},
+                             {"message", r.message}};
+    std::ofstream(fs::path(r.folder) / "harness_result.json") << res.dump(2) << "\n";
     report(i);
   }
   return out;

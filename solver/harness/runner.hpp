@@ -15,6 +15,8 @@ struct RunRequest {
   std::string case_path;
   std::vector<std::string> overrides;  // "key=value" for --set
   std::string label;                   // for the progress line
+  long step_budget = 0;                // > 0: the run stops after this many steps (the solver's
+                                       // NAPPE_STOP_AFTER_STEPS hook) and counts as stalled
 };
 
 struct RunResult {
@@ -26,6 +28,8 @@ struct RunResult {
   std::string message;                 // diagnosis or the last line of run.log
   nlohmann::json summary;              // summary.json (null when missing)
   double seconds = 0;                  // wall time of the child (0 when reused)
+  bool timed_out = false;              // stopped by the runner after RunnerOptions::timeout_s
+  bool stalled = false;                // ran out of its step budget (the time step collapsed)
 };
 
 struct RunnerOptions {
@@ -35,11 +39,18 @@ struct RunnerOptions {
   bool force = false;                  // rerun even when a matching summary exists
   bool dry_run = false;                // only resolve, hash and report reuse
   bool quiet = false;                  // no progress lines
+  std::vector<std::string> adopt;      // folders of other run folders (e.g. build/runs-ctest): a
+                                       // run there with the same inputs hash is used, not rerun
+  double timeout_s = 0;                // > 0: a run that has used this many CPU seconds gets
+                                       // SIGTERM (10 s later SIGKILL) and counts as timed out
 };
 
 // The resolved inputs of a request and their hash (throws CaseError on a bad case/override).
 std::string resolved_inputs(const RunRequest& r);
 std::string inputs_hash(const std::string& resolved_text);
+
+// The inputs hash of an existing run folder (from its case.toml and summary.json), "" if none.
+std::string folder_hash(const std::string& folder);
 
 // Runs every request (in order of the vector, `jobs` at a time); results in the same order.
 std::vector<RunResult> run_all(const std::vector<RunRequest>& requests, const RunnerOptions& opt);

@@ -33,8 +33,14 @@ json header(const StudySpec& s, const StudyOptions& opt, int threads) {
       vals.push_back(std::isfinite(a.numbers[k]) ? json(a.numbers[k]) : json(a.shown[k]));
     axes.push_back({{"parameter", a.parameter}, {"key", a.key}, {"values", vals}, {"labels", a.labels}});
   }
-  json fixed = json::object();
-  for (const auto& [k, v] : s.fixed) fixed[k] = v;
+  json fixed = json::object();  // TOML literals back to numbers and plain strings
+  for (const auto& [k, v] : s.fixed) {
+    char* end = nullptr;
+    const double d = std::strtod(v.c_str(), &end);
+    if (!v.empty() && end && *end == '\0') fixed[k] = d;
+    else if (v.size() >= 2 && v.front() == '"') fixed[k] = v.substr(1, v.size() - 2);
+    else fixed[k] = v;
+  }
   return {{"study", s.name}, {"description", s.description}, {"file", fs::absolute(s.file).string()},
           {"case_file", s.case_path}, {"mode", s.mode}, {"axes", axes}, {"fixed", fixed}, {"metrics", s.metrics},
           {"error", {{"metric", s.error_metric.empty() ? json(nullptr) : json(s.error_metric)},
@@ -65,6 +71,20 @@ void print_convergence(const json& conv) {
     }
 }
 
+// Every variant must make a valid case before anything runs: a typo in a study file is an
+// error of the study, not a column of failed runs.
+void validate(const StudySpec& spec, const std::vector<Variant>& variants) {
+  for (const auto& v : variants) {
+    std::vector<std::string> o = v.overrides;
+    if (spec.mode == "critical_cfl") o.push_back(fmt::format("scheme.cfl={:.17g}", spec.critical.low));
+    try {
+      load_case(spec.case_path, o);
+    } catch (const std::exception& e) {
+      throw StudyError(fmt::format("{}: variant '{}': {}", spec.file, v.label, e.what()));
+    }
+  }
+}
+
 json critical_entry(const CriticalCflResult& r) {
   json trials = json::array();
   for (const auto& t : r.trials) trials.push_back({{"cfl", t.cfl}, {"outcome", t.outcome.outcome}});
@@ -84,7 +104,7 @@ int run_study(const StudySpec& spec, const StudyOptions& in) {
   const int threads = opt.threads > 0 ? opt.threads : std::max(1, available_cores() / opt.jobs);
   fs::create_directories(opt.out);
   fs::create_directories(opt.pool);
-  RunnerOptions ro{opt.pool, opt.jobs, threads, opt.force, opt.dry_run, opt.quiet};
+  RunnerOptions ro{opt.pool, opt.jobs, threads, opt.force, opt.dry_run, opt.quiet, opt.adopt};
   const auto t0 = std::chrono::steady_clock::now();
 
   json study = header(spec, opt, threads);
@@ -94,9 +114,12 @@ int run_study(const StudySpec& spec, const StudyOptions& in) {
     throw StudyError(fmt::format("{}: case '{}': {}", spec.file, spec.case_arg, e.what()));
   }
   json rows = json::array();
+  validate(spec, expand(spec));
   if (spec.mode == "critical_cfl") {
     const std::vector<Variant> variants = expand(spec);
-    const auto results = critical_cfl(spec, variants, ro);
+    RunnerOptions cro = ro;
+    cro.timeout_s = spec.critical.max_seconds;
+    const auto results = critical_cfl(spec, variants, cro);
     json per_variant = json::array();
     for (const auto& r : results) {
       for (const auto& t : r.trials) {
@@ -113,7 +136,8 @@ int run_study(const StudySpec& spec, const StudyOptions& in) {
     }
     study["critical_cfl"] = {{"low", spec.critical.low}, {"high", spec.critical.high}, {"tolerance", spec.critical.tolerance},
                              {"max_density_deviation", spec.critical.max_density_deviation},
-                             {"energy_growth", spec.critical.energy_growth}, {"variants", per_variant}};
+                             {"energy_growth", spec.critical.energy_growth}, {"max_seconds", spec.critical.max_seconds},
+                             {"variants", per_variant}};
     write_json(fs::path(opt.out) / "critical_cfl.json", study["critical_cfl"]);
   } else {
     const std::vector<Variant> variants = expand(spec);
@@ -129,7 +153,8 @@ int run_study(const StudySpec& spec, const StudyOptions& in) {
   for (const auto& r : rows) {
     reused += r["reused"].get<bool>();
     const std::string st = r["status"];
-    if (st != "completed" && st != "blew_up" && st != "pending") ++failed;
+    const std::string outcome = r.value("outcome", "");
+    if (st != "completed" && st != "blew_up" && st != "pending" && outcome != "crashed" && outcome != "stalled") ++failed;
     if (r["costs"].contains("wall_seconds") && r["costs"]["wall_seconds"].is_number()) run_seconds += r["costs"]["wall_seconds"].get<double>();
   }
   study["reused"] = reused;

@@ -6,6 +6,7 @@
 //   critical_cfl.json       mode = "critical_cfl": the bisection per variant
 // The report (reports/) reads only these files and the run folders they point to.
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +22,7 @@ struct StudyOptions {
   int jobs = 2;          // runs at once
   int threads = 0;       // threads per run (0: cores / jobs, at least 1)
   bool force = false, dry_run = false, quiet = false;
+  std::vector<std::string> adopt;  // other folders of run folders to reuse from (by inputs hash)
 };
 
 // Runs the study; returns 0 when every run produced a summary (completed or blew up: both are

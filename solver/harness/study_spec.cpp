@@ -224,7 +224,8 @@ StudySpec load_study(const std::string& path, std::string (*resolve_case)(const 
   }
   if (const toml::table* c = root["critical_cfl"].as_table()) {
     const std::string w = "critical_cfl.";
-    reject_unknown(*c, {"low", "high", "tolerance", "max_runs", "max_density_deviation", "energy_growth"}, path, w);
+    reject_unknown(*c, {"low", "high", "tolerance", "max_runs", "max_density_deviation", "energy_growth", "max_seconds"},
+                   path, w);
     auto& cc = s.critical;
     cc.low = number(*c, "low", cc.low, path, w);
     cc.high = number(*c, "high", cc.high, path, w);
@@ -232,6 +233,8 @@ StudySpec load_study(const std::string& path, std::string (*resolve_case)(const 
     cc.max_runs = int(number(*c, "max_runs", cc.max_runs, path, w));
     cc.max_density_deviation = number(*c, "max_density_deviation", cc.max_density_deviation, path, w);
     cc.energy_growth = number(*c, "energy_growth", cc.energy_growth, path, w);
+    cc.max_seconds = number(*c, "max_seconds", cc.max_seconds, path, w);
+    if (!(cc.max_seconds > 0)) fail(path, w + "max_seconds", "must be positive");
     if (!(cc.low > 0 && cc.high > cc.low)) fail(path, w + "low", "need 0 < low < high");
     if (!(cc.tolerance > 0)) fail(path, w + "tolerance", "must be positive");
     if (cc.max_runs < 2) fail(path, w + "max_runs", "must be at least 2 (the bracket)");

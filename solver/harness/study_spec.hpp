@@ -25,7 +25,7 @@
 //   metrics = ["pressure_l2_error"]
 //   [critical_cfl]                             # mode = "critical_cfl" only
 //   low = 0.1   high = 3.2   tolerance = 0.05   max_runs = 10
-//   max_density_deviation = 0.1   energy_growth = 2.0
+//   max_density_deviation = 0.1   energy_growth = 10   max_seconds = 600
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -54,7 +54,8 @@ struct CriticalCflSpec {
   double tolerance = 0.05;            // stop when high - low <= tolerance
   int max_runs = 10;                  // per variant, including the two bracket runs
   double max_density_deviation = 0.1; // |rho/rho0 - 1| above this is a failure
-  double energy_growth = 2.0;         // max KE over the run's second half / first half
+  double energy_growth = 10.0;        // max KE over the run's second half / first half
+  double max_seconds = 600;           // CPU seconds: a trial that uses more is stopped: "stalled"
 };
 
 struct StudySpec {

@@ -161,7 +161,7 @@ json convergence_table(const StudySpec& spec, const json& rows) {
       std::vector<SeriesPoint> pts;
       for (const auto& row : rows) {
         if (row["group"] != g) continue;
-        const double dx = row["inputs"].value("dx", NAN);
+        const double dx = row["inputs"].value(spec.axes[dx_axis].parameter, NAN);
         const json& v = row["metrics"].value(m, json(nullptr));
         entry["points"].push_back({{"dx", dx}, {"value", v}, {"status", row["status"]}, {"folder", row["folder"]},
                                    {"wall_seconds", row["costs"].value("wall_seconds", json(nullptr))}});

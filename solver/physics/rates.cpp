@@ -37,6 +37,37 @@ void stage_fields(Particles& ps, const NeighbourGrid& grid, const K& kern, const
   }
 }
 
+// The kernel as the pair loop evaluates it: tabulated (default) or exact.
+template <class K>
+struct TabulatedEval {
+  const K& k;
+  double F(double r2) const { return k.grad_factor_fast(r2); }
+  double minus_dw_dr(double r2, double) const { return k.minus_dw_dr_fast(r2); }
+};
+template <class K>
+struct ExactEval {
+  const K& k;
+  double F(double r2) const { return k.grad_factor(r2); }
+  double minus_dw_dr(double r2, double F) const { return -std::sqrt(r2) * F; }
+};
+
+// Neighbours of one particle within the support, split into fluid and wall lists, with
+// their separations: the first of the pair loop's two phases. Per-thread, reused.
+struct NeighbourList {
+  std::vector<std::uint32_t> j;
+  std::vector<double> dx, dy, r2;
+  std::size_t n = 0;
+  void reserve(std::size_t m) {
+    if (j.size() < m) { j.resize(m); dx.resize(m); dy.resize(m); r2.resize(m); }
+    n = 0;
+  }
+  void push(std::uint32_t jj, double a, double b, double c) { j[n] = jj; dx[n] = a; dy[n] = b; r2[n] = c; ++n; }
+};
+
+// The pair loop, a gather: each particle sums over its own neighbours, so each pair is seen
+// from both sides and OpenMP needs no locks (DualSPHysics style). Phase 1 collects the
+// neighbours within the support; phase 2 runs the physics terms over the fluid neighbours in
+// a loop the compiler vectorises, then over the (few) wall neighbours.
 template <class K, WallKind W, DensityKind D>
 std::uint64_t pair_loop(Particles& ps, const NeighbourGrid& grid, const K& kern, const SchemeParams& sp,
                         const StageFields& sf, Rates& out) {
@@ -53,67 +84,131 @@ std::uint64_t pair_loop(Particles& ps, const NeighbourGrid& grid, const K& kern,
   const InterfaceLayerRepulsion repulsion(sp.repulsion_K, sp.repulsion_ks, sp.h);
   const LennardJonesWall lj(sp.lj_D, sp.lj_r0);
   const double delta_h_c0 = sp.delta * sp.h * sp.c0;
-  const double alpha = sp.alpha, h = sp.h, gate = sp.wall_gate;
-  const bool tab = sp.kernel_table;
+  const double alpha = sp.alpha, h = sp.h, gate = sp.wall_gate, support2 = kern.support2;
   const double k_h = sp.diffusion_hydrostatic_correction ? sp.rho0 / (sp.c0 * sp.c0) : 0.0;
   const double k_gx = k_h * sp.gx, k_gy = k_h * sp.gy;
+  const bool tab = sp.kernel_table;
   std::uint64_t pairs = 0;
 
-#pragma omp parallel for schedule(static) reduction(+ : pairs)
-  for (std::size_t i = 0; i < n; ++i) {
-    const Kind ki = kind[i];
-    out.dx[i] = out.dy[i] = out.du[i] = out.dv[i] = out.drho[i] = 0.0;
-    if (ki != Kind::fluid && !walls_evolve) continue;
-    const double xi = x[i], yi = y[i], ui = u[i], vi = v[i], rhoi = rho[i], pi = p[i];
-    const double Vi = V[i], ci = c[i], inv_mi = 1.0 / m[i];
-    double div = 0.0, diff = 0.0, ax = 0.0, ay = 0.0;
-    std::uint64_t my_pairs = 0;
-    const auto rows = grid.stencil(xi, yi);
-    for (int k = 0; k < 3; ++k)
-      for (std::uint32_t j = rows.begin[k]; j < rows.end[k]; ++j) {
-        const double dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
-        if (r2 >= kern.support2 || j == i) continue;
-        const Kind kj = kind[j];
-        if (ki != Kind::fluid) {  // dynamic wall particle: continuity with fluid only
-          if (kj != Kind::fluid || -(dx * nx[i] + dy * ny[i]) <= -gate) continue;
-        } else if (kj != Kind::fluid) {
-          if (dx * nx[j] + dy * ny[j] <= -gate) continue;  // the far side of a plate
-          if constexpr (W == WallKind::lennard_jones) {
-            const double s = lj.factor(r2);
+#pragma omp parallel reduction(+ : pairs)
+  {
+    NeighbourList fl, wl;
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const Kind ki = kind[i];
+      out.dx[i] = out.dy[i] = out.du[i] = out.dv[i] = out.drho[i] = 0.0;
+      if (ki != Kind::fluid && !walls_evolve) continue;
+      const double xi = x[i], yi = y[i], ui = u[i], vi = v[i], rhoi = rho[i], pi = p[i];
+      const double Vi = V[i], ci = c[i], inv_mi = 1.0 / m[i];
+
+      // Phase 1: neighbours within the support.
+      const auto rows = grid.stencil(xi, yi);
+      std::size_t cand = 0;
+      for (int k = 0; k < 3; ++k) cand += rows.end[k] - rows.begin[k];
+      fl.reserve(cand + 1);
+      wl.reserve(cand + 1);
+      for (int k = 0; k < 3; ++k)
+        for (std::uint32_t j = rows.begin[k]; j < rows.end[k]; ++j) {
+          const double dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
+          if (r2 >= support2 || j == i) continue;
+          if (kind[j] == Kind::fluid) fl.push(j, dx, dy, r2);
+          else wl.push(j, dx, dy, r2);
+        }
+
+      double div = 0.0, diff = 0.0, ax = 0.0, ay = 0.0;
+      if (ki != Kind::fluid) {
+        // A dynamic wall particle (Crespo et al. 2007): continuity with the fluid in front of it.
+        for (std::size_t k = 0; k < fl.n; ++k) {
+          const std::uint32_t j = fl.j[k];
+          const double dx = fl.dx[k], dy = fl.dy[k], r2 = fl.r2[k];
+          if (-(dx * nx[i] + dy * ny[i]) <= -gate) continue;
+          const double F = tab ? kern.grad_factor_fast(r2) : kern.grad_factor(r2);
+          const double Vj = V[j];
+          div += velocity_divergence_term(Vj, -u[j], -v[j], dx * F, dy * F);
+          if constexpr (D != DensityKind::none) {
+            const double drho = rho[j] - rhoi - hydrostatic_density_difference(k_gx, k_gy, -dx, -dy);
+            if constexpr (D == DensityKind::rusanov)
+              diff += rusanov_diffusion(ci, c[j], Vj, drho, tab ? kern.minus_dw_dr_fast(r2) : -std::sqrt(r2) * F);
+            if constexpr (D == DensityKind::delta_sph) diff += delta_sph_diffusion(delta_h_c0, Vj, drho, F);
+          }
+        }
+        out.drho[i] = rhoi * div + diff;
+        continue;
+      }
+
+      // Phase 2a: fluid neighbours; continuity (eq. 6), density diffusion, Hu-Adams (eq. 8).
+      const std::uint32_t* fj = fl.j.data();
+      const double* fdx = fl.dx.data(); const double* fdy = fl.dy.data(); const double* fr2 = fl.r2.data();
+      const auto fluid_pass = [&](const auto& kernel_eval) {
+#pragma omp simd reduction(+ : div, diff, ax, ay)
+        for (std::size_t k = 0; k < fl.n; ++k) {
+          const std::uint32_t j = fj[k];
+          const double dx = fdx[k], dy = fdy[k], r2 = fr2[k];
+          const double F = kernel_eval.F(r2);
+          const double gwx = dx * F, gwy = dy * F;
+          const double rhoj = rho[j], Vj = V[j];
+          div += velocity_divergence_term(Vj, ui - u[j], vi - v[j], gwx, gwy);
+          if constexpr (D != DensityKind::none) {
+            // x_ji = -dx: the hydrostatic part rho0 g.(x_j - x_i)/c0^2, when corrected
+            const double drho = rhoj - rhoi - hydrostatic_density_difference(k_gx, k_gy, -dx, -dy);
+            if constexpr (D == DensityKind::rusanov)
+              diff += rusanov_diffusion(ci, c[j], Vj, drho, kernel_eval.minus_dw_dr(r2, F));
+            if constexpr (D == DensityKind::delta_sph) diff += delta_sph_diffusion(delta_h_c0, Vj, drho, F);
+          }
+          const double s = hu_adams_pressure_coefficient(inv_mi, Vi, Vj, pi, p[j], rhoi, rhoj);
+          ax += s * gwx;
+          ay += s * gwy;
+        }
+      };
+      if (tab) fluid_pass(TabulatedEval<K>{kern});
+      else fluid_pass(ExactEval<K>{kern});
+      if (alpha > 0.0)  // Monaghan viscosity, a separate pass: most schemes here run without it
+        for (std::size_t k = 0; k < fl.n; ++k) {
+          const std::uint32_t j = fj[k];
+          const double dx = fdx[k], dy = fdy[k], r2 = fr2[k];
+          const double F = tab ? kern.grad_factor_fast(r2) : kern.grad_factor(r2);
+          const double s = monaghan_viscosity_coefficient(alpha, h, ci, c[j], rhoi, rho[j], m[j],
+                                                          (ui - u[j]) * dx + (vi - v[j]) * dy, r2);
+          ax += s * dx * F;
+          ay += s * dy * F;
+        }
+      std::uint64_t my_pairs = fl.n;
+
+      // Phase 2b: wall neighbours seen from the front: the wall treatment's force, and the
+      // SPH sums with the wall's pressure and density (all walls but Lennard-Jones).
+      for (std::size_t k = 0; k < wl.n; ++k) {
+        const std::uint32_t j = wl.j[k];
+        const double dx = wl.dx[k], dy = wl.dy[k], r2 = wl.r2[k];
+        if (dx * nx[j] + dy * ny[j] <= -gate) continue;  // the far side of a plate
+        if constexpr (W == WallKind::lennard_jones) {
+          const double s = lj.factor(r2);
+          ax += s * dx; ay += s * dy;
+          continue;
+        }
+        if constexpr (W == WallKind::hybrid) {
+          if (kind[j] == Kind::wall_interface) {
+            const double s = repulsion.factor(r2);
             ax += s * dx; ay += s * dy;
-            continue;
-          }
-          if constexpr (W == WallKind::hybrid) {
-            if (kj == Kind::wall_interface) {
-              const double s = repulsion.factor(r2);
-              ax += s * dx; ay += s * dy;
-            }
           }
         }
-        if constexpr (!walls_in_sums) {
-          if (kj != Kind::fluid) continue;
-        }
-        ++my_pairs;
-        const double F = tab ? kern.grad_factor_fast(r2) : kern.grad_factor(r2);
-        const double gwx = dx * F, gwy = dy * F;
-        const double rhoj = rho[j], Vj = V[j];
-        const double uij = ui - u[j], vij = vi - v[j];
-        div += velocity_divergence_term(Vj, uij, vij, gwx, gwy);
-        if constexpr (D != DensityKind::none) {
-          // x_ji = -dx: the hydrostatic part rho0 g.(x_j - x_i)/c0^2, when corrected
-          const double drho = rhoj - rhoi - hydrostatic_density_difference(k_gx, k_gy, -dx, -dy);
-          if constexpr (D == DensityKind::rusanov)
-            diff += rusanov_diffusion(ci, c[j], Vj, drho, tab ? kern.minus_dw_dr_fast(r2) : -std::sqrt(r2) * F);
-          if constexpr (D == DensityKind::delta_sph) diff += delta_sph_diffusion(delta_h_c0, Vj, drho, F);
-        }
-        if (ki == Kind::fluid) {
+        if constexpr (walls_in_sums) {
+          ++my_pairs;
+          const double F = tab ? kern.grad_factor_fast(r2) : kern.grad_factor(r2);
+          const double gwx = dx * F, gwy = dy * F;
+          const double rhoj = rho[j], Vj = V[j];
+          div += velocity_divergence_term(Vj, ui - u[j], vi - v[j], gwx, gwy);
+          if constexpr (D != DensityKind::none) {
+            const double drho = rhoj - rhoi - hydrostatic_density_difference(k_gx, k_gy, -dx, -dy);
+            if constexpr (D == DensityKind::rusanov)
+              diff += rusanov_diffusion(ci, c[j], Vj, drho, tab ? kern.minus_dw_dr_fast(r2) : -std::sqrt(r2) * F);
+            if constexpr (D == DensityKind::delta_sph) diff += delta_sph_diffusion(delta_h_c0, Vj, drho, F);
+          }
           double s = hu_adams_pressure_coefficient(inv_mi, Vi, Vj, pi, p[j], rhoi, rhoj);
-          if (alpha > 0.0) s += monaghan_viscosity_coefficient(alpha, h, ci, c[j], rhoi, rhoj, m[j], uij * dx + vij * dy, r2);
+          if (alpha > 0.0) s += monaghan_viscosity_coefficient(alpha, h, ci, c[j], rhoi, rhoj, m[j], (ui - u[j]) * dx + (vi - v[j]) * dy, r2);
           ax += s * gwx; ay += s * gwy;
         }
       }
-    out.drho[i] = rhoi * div + diff;
-    if (ki == Kind::fluid) {
+      out.drho[i] = rhoi * div + diff;
       out.dx[i] = ui; out.dy[i] = vi;
       out.du[i] = ax + sp.gx; out.dv[i] = ay + sp.gy;
       pairs += my_pairs;

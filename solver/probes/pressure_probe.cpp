@@ -12,8 +12,9 @@
 //     default: halfway between the first two fluid rows (the lattice starts them at Delta and
 //     2 Delta from a wall, and the hybrid wall keeps them there), where a kernel of width
 //     about Delta is nearly centred in the fluid and hardly reaches the empty half-cell at
-//     the wall. A multiple of Delta, so the probe converges to the wall as Delta -> 0; the
-//     error it leaves is dp/dn * 1.5 Delta (plus the kernel's own smoothing).
+//     the wall (on a lattice at rest the fluid weights' centroid lies 1.60 Delta from the
+//     wall, their sum is 0.94). A multiple of Delta, so the probe converges to the wall as
+//     Delta -> 0; the error it leaves is dp/dn * 1.5 Delta (plus the kernel's own smoothing).
 //  3. Shepard-normalised SPH interpolation over FLUID particles only (wall particles carry a
 //     pressure extrapolated from the same fluid, so counting them would count the fluid
 //     twice), each fluid particle's pressure taken back to the wall point hydrostatically,
@@ -24,7 +25,7 @@
 //     rho g * 1.5 Delta of the offset. `hydrostatic_correction = false` drops it.
 //     p_a is the Tait pressure of rho_a (not the stored field, which after a step still
 //     holds the last Runge-Kutta stage's value).
-//  4. Wet or dry: where sum_a W V_a (the kernel's fluid coverage at x_p; about 0.92 at
+//  4. Wet or dry: where sum_a W V_a (the kernel's fluid coverage at x_p; 0.94 at
 //     1.5 Delta from a wall in still water) is below `min_support` (default 0.5) the point is
 //     dry and reads p = 0 (gauge): a lone splash particle is not amplified by the Shepard
 //     division into a full pressure.
@@ -241,6 +242,8 @@ class Pressure final : public Probe {
 //                         reaches it). For the data, the crossing must also stay above onset
 //                         for `hold` (default 0.3 t*): the digitised record has pre-impact
 //                         sensor noise up to p* = 0.16 (t* = 0.55) and zigzags at the rise;
+//   impact_time_star_raw  the same on the raw series (step resolution; noise-sensitive);
+//   arrival_time_star     first t* at which the point is wet (water has reached it);
 //   first_peak_star       max p* from the impact to the plateau window's start;
 //   plateau_pressure_star mean p* over the window `plateau` = [3.5, 5.2] (raw series, trapezoid);
 //   second_peak_star, second_peak_time_star: max p* and its t* in `second_peak` = [5.4, 6.4].
@@ -269,11 +272,11 @@ class ImpactPressure final : public Probe {
   }
   std::vector<std::string> columns() const override { return {"t_star", "p_star"}; }
   void sample(const ProbeContext& ctx, std::vector<double>& row) override {
-    const double p = pstar(ctx);
-    if (ts_.empty()) record(ctx.t, p);
-    row.insert(row.end(), {ctx.t * tscale_, p});
+    const PointPressure r = probe_pressure(ctx, pt_, hydro_, min_support_);
+    if (ts_.empty()) record(ctx.t, r);
+    row.insert(row.end(), {ctx.t * tscale_, r.p * pscale_});
   }
-  void after_step(const ProbeContext& ctx) override { record(ctx.t, pstar(ctx)); }
+  void after_step(const ProbeContext& ctx) override { record(ctx.t, probe_pressure(ctx, pt_, hydro_, min_support_)); }
   void finish(const ProbeContext&, Metrics& m) override {
     filtered_ = smooth(ts_, ps_, spec_.get("filter", 0.05));
     const double onset = spec_.get("onset", 0.1), hold = spec_.get("hold", 0.3);
@@ -289,6 +292,10 @@ class ImpactPressure final : public Probe {
       m["second_peak_time_star" + suffix] = sp.second;
     };
     metrics(ts_, ps_, filtered_, "");
+    m["impact_time_star_raw"] = onset_time(ts_, ps_, onset, 0.0);
+    m["arrival_time_star"] = NAN;
+    for (std::size_t k = 0; k < ts_.size(); ++k)
+      if (wet_[k] != 0) { m["arrival_time_star"] = ts_[k]; break; }
     if (!data_.empty()) {
       std::vector<double> t, p;
       for (const auto& d : data_) { t.push_back(d[0]); p.push_back(d[1]); }
@@ -308,21 +315,23 @@ class ImpactPressure final : public Probe {
   std::vector<double> save_state() const override {
     std::vector<double> s(ts_);
     s.insert(s.end(), ps_.begin(), ps_.end());
+    s.insert(s.end(), wet_.begin(), wet_.end());
     return s;
   }
   void load_state(const std::vector<double>& s) override {
-    const std::size_t n = s.size() / 2;
+    const std::size_t n = s.size() / 3;
     ts_.assign(s.begin(), s.begin() + n);
     ps_.assign(s.begin() + n, s.begin() + 2 * n);
+    wet_.assign(s.begin() + 2 * n, s.begin() + 3 * n);
   }
 
  private:
-  double pstar(const ProbeContext& ctx) const { return probe_pressure(ctx, pt_, hydro_, min_support_).p * pscale_; }
-  void record(double t, double p) {
+  void record(double t, const PointPressure& r) {
     const double ts = t * tscale_;
     if (!ts_.empty() && ts <= ts_.back()) return;
     ts_.push_back(ts);
-    ps_.push_back(p);
+    ps_.push_back(r.p * pscale_);
+    wet_.push_back(r.wet ? 1.0 : 0.0);
   }
   // Cumulative trapezoid integral of the piecewise-linear series at time s.
   static double integral_to(const std::vector<double>& t, const std::vector<double>& p, const std::vector<double>& P, double s) {
@@ -377,7 +386,7 @@ class ImpactPressure final : public Probe {
   bool hydro_ = true;
   double min_support_ = 0.5, H_ = 1, pscale_ = 1, tscale_ = 1;
   std::vector<std::array<double, 2>> data_;
-  std::vector<double> ts_, ps_, filtered_;
+  std::vector<double> ts_, ps_, wet_, filtered_;
 };
 
 }  // namespace

@@ -4,6 +4,15 @@
 // upstream gauge (where the surface is not drawn down) and from the reservoir's fluid volume;
 // Rehbock's q at the measured h0; a rating curve (t, h0, q, q_rehbock) over the whole run;
 // and the reservoir's pressure at its upstream wall against rho0 g (eta - y).
+//
+// Where the fluid's surfaces are: each particle stands for a cell of side dx, so the free
+// surface lies dx/2 above the top particle (the 0.5 contour of the kernel sum), and against a
+// wall, whose interface layer sits on the geometric surface while the fluid stops dx from it,
+// the fluid ends dx/2 off the surface. The crest the fluid sees is therefore w + dx/2: the head
+// is h0 = eta - (w + dx/2), the section integral starts at w + dx/2, and the reservoir level
+// from its volume is V / (L - dx) over a floor dx/2 up (L - dx: the fluid's width between
+// walls). At rest all three read the geometric head exactly; without the dx/2 the head
+// would be dx/2 too large (+2.3 % at dx = 1 cm, +3.4 % in Rehbock's q).
 #include <cmath>
 #include <fstream>
 
@@ -21,14 +30,14 @@ class WeirRating final : public Probe {
     return {"q_section", "q_volume", "h0_gauge", "h0_volume", "q_rehbock", "volume_downstream"};
   }
   void sample(const ProbeContext& ctx, std::vector<double>& row) override {
-    const double w = spec_.get("crest", 0), g = ctx.c.gravity;
+    const double w = spec_.get("crest", 0), g = ctx.c.gravity, crest = w + 0.5 * ctx.c.dx;
     const auto res = spec_.get_vec("reservoir");
-    const double q = section_discharge(ctx, spec_.get("section_x", 0), w);
+    const double q = section_discharge(ctx, spec_.get("section_x", 0), crest);
     const double vol = fluid_volume(ctx, spec_.get("plate_x", 0), INFINITY);
     const double q_vol = samples_.empty() || ctx.t <= samples_.back().t ? NAN : (vol - samples_.back().vol) / (ctx.t - samples_.back().t);
-    const double eta = free_surface_elevation(ctx, spec_.get("gauge_x", 0), w, INFINITY);
-    const double h0 = eta - w;
-    const double h0v = fluid_volume(ctx, res[0], res[1]) / (res[1] - res[0]) - w;
+    const double eta = free_surface_elevation(ctx, spec_.get("gauge_x", 0), crest, INFINITY);
+    const double h0 = eta - crest;
+    const double h0v = fluid_volume(ctx, res[0], res[1]) / (res[1] - res[0] - ctx.c.dx) - w;
     const double qr = rehbock_discharge(h0, w, g);
     samples_.push_back({ctx.t, q, q_vol, h0, h0v, qr, vol});
     row.insert(row.end(), {q, q_vol, h0, h0v, qr, vol});

@@ -261,6 +261,7 @@ int run_case(const Case& c, const RunOptions& opt) {
     for (auto& p : probes) p->sample(ctx, row);
     for (std::size_t k = 0; k < row.size(); ++k) csv << (k ? "," : "") << fmt::format("{:.10g}", row[k]);
     csv << "\n";
+    csv.flush();  // a long run can be watched, and a killed one keeps its probes
   };
   std::string status = "completed", diagnosis;
   std::size_t next_event = 0;

@@ -1,0 +1,13 @@
+"""One small module per case: reports/cases/<case name>.py defines TITLE (and optionally
+INTRO) and build(ctx), which adds the case's own figures through ctx (see
+nappe_report/context.py). Cases without a module get generic.py."""
+import importlib
+
+KNOWN = ["elliptical_drop", "hydrostatic_tank", "dam_break_front", "dam_break_pressure", "weir"]
+
+
+def module_for(case_name):
+    try:
+        return importlib.import_module(f"cases.{case_name}")
+    except ModuleNotFoundError:
+        return importlib.import_module("cases.generic")

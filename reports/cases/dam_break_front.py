@@ -1,0 +1,68 @@
+"""Dam break on a dry floor: the surge front Z = z/a against T = t sqrt(2g/a) for every
+spacing of the convergence study, against Martin & Moyce (1952) and Koshizuka & Oka (1996)
+(data files in the case folder), the relative error per data point, and snapshots."""
+import numpy as np
+
+from nappe_report.context import column
+from nappe_report.data import read_csv
+from nappe_report.document import NotRun
+
+from .snapshots import snapshot_series
+
+TITLE = "Dam break: surge front (Martin & Moyce; Koshizuka & Oka)"
+INTRO = ("A water column a \u00d7 2a (a = 0.146 m) released on a dry floor; the front Z(T) against the "
+         "digitised experiments.")
+DATA = ["martin_moyce_n2_2_a1.125in.csv", "martin_moyce_n2_2_a2.25in.csv", "koshizuka_oka_1996_exp.csv"]
+
+
+def reference_files(ctx, run):
+    names = DATA
+    for p in (run.case.get("probe", []) if run else []):
+        if p.get("type") == "front" and isinstance(p.get("references"), str):
+            names = [n.strip() for n in p["references"].split(",") if n.strip()]
+    return [(n, ctx.reference(n)) for n in names]
+
+
+def build(ctx):
+    run = ctx.primary
+    if run is None:
+        for what in ("front against the experiments", "snapshots"):
+            ctx.not_run(what, "no run of this case")
+        return
+    series, study = ctx.series_runs("dx")
+    with ctx.figure("front", f"Dam break: surge front Z = z/a against T = t\u221a(2g/a), simulation "
+                    f"({study.name + ': ' if study else ''}{'; '.join(l for l, _ in series)}; "
+                    f"{run.variant()}) against the experiments (markers). Right: Z_sim/Z_data - 1 of "
+                    f"{run.describe()}.") as fig:
+        ax1, ax2 = fig.add_subplot(121), fig.add_subplot(122)
+        drawn = 0
+        for label, r in series:
+            T, Z = column(r.probes, "T"), column(r.probes, "Z")
+            if T is None or Z is None:
+                continue
+            ax1.plot(T, Z, lw=0.9, label=f"SPH, {label}")
+            drawn += 1
+        if not drawn:
+            raise NotRun("no probes.csv with the front probe's columns")
+        for (name, path), mk in zip(reference_files(ctx, run), "osd^v"):
+            d = read_csv(path) if path else None
+            if d:
+                ax1.plot(d["T"], d["Z"], mk, ms=3, mfc="none", color="k", label=name.replace(".csv", ""))
+        ax1.set_xlabel("T = t \u221a(2g/a)")
+        ax1.set_ylabel("Z = z/a")
+        ax1.legend(fontsize=5.5)
+        vs = read_csv(run.file("front_vs_data.csv") or "")
+        if vs:
+            for name in sorted(set(vs["series"])):
+                k = np.array([s == name for s in vs["series"]])
+                ax2.plot(vs["T"][k], 100 * vs["rel_error"][k], "o-", ms=3, lw=0.6, label=name)
+            ax2.axhline(0, color="k", lw=0.6)
+            ax2.legend(fontsize=5.5)
+        ax2.set_xlabel("T")
+        ax2.set_ylabel("Z_sim / Z_data - 1 (%)")
+        ax2.set_title(f"front_rms_error = {100 * run.metric('front_rms_error'):.3g} %")
+
+    times = run.case.get("time", {}).get("snapshot_times") or [0.1, 0.2, 0.3, 0.4]
+    with ctx.figure("snapshots", f"Dam break: particles coloured by pressure at t = "
+                    f"{', '.join(f'{t:g}' for t in times)} s. {run.describe()}.", size=(6.6, 4.4)) as fig:
+        snapshot_series(fig, run, times, ncols=2)

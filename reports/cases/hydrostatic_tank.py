@@ -1,0 +1,100 @@
+"""Hydrostatic tank: the pressure profile against rho0 g (eta - y), the drift of the pressure
+error and of the speed over time per wall treatment, and the wall x density table."""
+import math
+
+import numpy as np
+
+from nappe_report.context import column
+from nappe_report.document import NotRun
+from nappe_report.sections import fmt
+
+TITLE = "Hydrostatic tank"
+INTRO = ("Water at rest, depth H = 0.6 m, in a tank 1 m wide with walls left, right and below: p = "
+         "\u03c1\u2080 g (\u03b7 - y), \u03b7 half a spacing above the top fluid row. The paper judges its "
+         "reservoir hydrostatic after 10 s.")
+
+
+def eta_of(run):
+    """Effective free surface: the top fluid row of the first snapshot plus \u0394/2."""
+    snaps = run.snapshots()
+    if not snaps:
+        raise NotRun("no snapshot in the run folder")
+    s0 = run.snapshot_near(snaps[0][0])
+    return s0["points"][s0["kind"] == 0, 1].max() + 0.5 * run.dx
+
+
+def build(ctx):
+    run = ctx.primary
+    if run is None:
+        for what in ("pressure profile", "drift per wall", "wall x density table"):
+            ctx.not_run(what, "no run of this case")
+        return
+    phys = run.case.get("physics", {})
+    rho0, g = phys.get("rho0", 1000.0), phys.get("gravity", 9.81)
+    with ctx.figure("pressure_profile", f"Hydrostatic tank at t = {run.summary.get('t_end', 0):g} s: particle "
+                    f"pressure against height, and \u03c1\u2080 g (\u03b7 - y). {run.describe()}.") as fig:
+        eta = eta_of(run)
+        snap = run.snapshot_near(run.snapshots()[-1][0])
+        y, p, kind = snap["points"][:, 1], snap["pressure"], snap["kind"]
+        H = eta - 0.5 * run.dx - y[kind == 0].min() + run.dx  # about the water depth
+        ax1, ax2 = fig.add_subplot(121), fig.add_subplot(122)
+        yy = np.linspace(min(y.min(), 0), eta, 50)
+        ax1.plot(p[kind == 0] / 1e3, y[kind == 0], ".", ms=2, label="fluid")
+        w = (kind > 0) & (p != 0)  # wall particles that see fluid (the others carry p = 0)
+        ax1.plot(p[w] / 1e3, y[w], "x", ms=2, color="0.5", label="wall (interface, dummy)")
+        ax1.plot(rho0 * g * (eta - yy) / 1e3, yy, "k-", lw=0.8, label="\u03c1\u2080 g (\u03b7 - y)")
+        ax1.set_xlabel("p (kPa)")
+        ax1.set_ylabel("y (m)")
+        ax1.legend(fontsize=6)
+        f = kind == 0
+        ax2.plot(100 * (p[f] - rho0 * g * (eta - y[f])) / (rho0 * g * H), y[f], ".", ms=2)
+        ax2.axvline(0, color="k", lw=0.6)
+        ax2.set_xlabel("(p - \u03c1\u2080 g (\u03b7 - y)) / (\u03c1\u2080 g H) (%)")
+        ax2.set_title(f"pressure_l2_error = {100 * run.metric('pressure_l2_error'):.3g} %")
+
+    series, study = ctx.series_runs("wall", prefer="hydrostatic_tank_long")
+    where = f"{study.name}: " if study else ""
+    with ctx.figure("drift", f"Hydrostatic tank, drift per wall treatment ({where}"
+                    f"{'; '.join(sorted({f'Δ = {r.dx:g} m' for _, r in series}))}, density treatment as "
+                    "labelled): pressure error and largest speed against time.") as fig:
+        ax1, ax2 = fig.add_subplot(121), fig.add_subplot(122)
+        if len(series) > 6:  # a wall x density study: the paper's density treatment only
+            series = [(label, r) for label, r in series if r.scheme("density") == "rusanov"]
+        drawn = 0
+        for label, r in series:
+            e, v, t = column(r.probes, "pressure_l2_error"), column(r.probes, "max_speed"), r.probes.get("t")
+            if e is None or t is None:
+                continue
+            tag = f"{r.scheme('wall')}/{r.scheme('density')}" + ("" if r.status == "completed" else f" ({r.status})")
+            line, = ax1.plot(t, 100 * e, label=tag, lw=0.9)
+            if v is not None:
+                ax2.semilogy(t, np.maximum(v, 1e-6), color=line.get_color(), lw=0.9)
+            drawn += 1
+        if not drawn:
+            raise NotRun("no probes.csv with the hydrostatic probe's columns")
+        H = 0.6
+        ax2.axhline(0.01 * math.sqrt(g * H), color="k", ls="--", lw=0.7, label="0.01 \u221a(gH)")
+        ax1.set_xlabel("t (s)")
+        ax1.set_ylabel("L2 pressure error / (\u03c1\u2080 g H) (%)")
+        ax1.legend(fontsize=6)
+        ax2.set_xlabel("t (s)")
+        ax2.set_ylabel("largest fluid speed (m/s)")
+        ax2.legend(fontsize=6)
+
+    walls = [s for s in ctx.studies_with("wall") if "density" in s.axis_parameters()]
+    if not walls:
+        ctx.not_run("wall x density table", "no study sweeping wall and density has been run")
+        return
+    s = walls[0]
+    rows = [["wall", "density", "status", "L2 p error", "near-wall rms", "max speed (m/s)", "wall gap / \u0394",
+             "penetrated", "lost"]]
+    for row in s.rows:
+        m = row.get("metrics", {})
+        rows.append([row["inputs"].get("wall"), row["inputs"].get("density"), row.get("status"),
+                     fmt(m.get("pressure_l2_error"), ".3g"), fmt(m.get("near_wall_pressure_rms"), ".3g"),
+                     fmt(m.get("max_speed"), ".3g"), fmt(m.get("wall_gap"), ".3g"), fmt(m.get("penetrated"), "g"),
+                     fmt(m.get("lost"), "g")])
+    r0 = s.runs()[0] if s.runs() else None
+    ctx.text(f"Wall \u00d7 density treatment ({s.name}; \u0394 = {r0.dx if r0 else '?'} m, t_end = "
+             f"{r0.summary.get('t_end') if r0 else '?'} s):")
+    ctx.table(rows)

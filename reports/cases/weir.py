@@ -1,0 +1,137 @@
+"""Sharp-crested weir (the paper's case): snapshots at the paper's times coloured by pressure
+with the weir drawn, q(t) and the rating curve against Rehbock, the nappe profile and the
+reservoir pressure at the upstream wall against hydrostatics."""
+import math
+import os
+
+import numpy as np
+
+from nappe_report.data import read_csv
+from nappe_report.document import NotRun
+from nappe_report.plots import draw_scene
+
+from .snapshots import snapshot_series
+
+TITLE = "Sharp-crested weir (Mahdavi & Khorshidi)"
+INTRO = ("Water at rest in a reservoir 2.4 m \u00d7 0.6 m released over a plate 0.3 m high: the nappe reaches "
+         "the floor at 0.28 s (paper), head h\u2080 \u2248 0.22 m and q \u2248 0.198 m\u00b2/s at t \u2248 1 s "
+         "(paper's SPH; FV 0.21 m, 0.183 m\u00b2/s; Rehbock at 0.22 m: 0.203 m\u00b2/s).")
+PAPER_TIMES = [0.14, 0.28, 0.36, 0.44, 0.64, 0.89, 1.0]
+
+
+def rehbock(h0, w, g=9.81):
+    h0 = np.asarray(h0, dtype=float)
+    return (2.0 / 3.0) * (0.611 + 0.075 * h0 / w) * math.sqrt(2 * g) * h0 ** 1.5
+
+
+def weir_probe(run):
+    return next((p for p in run.case.get("probe", []) if p.get("type") == "weir_rating"), {})
+
+
+def build(ctx):
+    run = ctx.primary
+    if run is None:
+        for what in ("snapshots at the paper's times", "discharge and rating curve", "nappe profile",
+                     "reservoir pressure"):
+            ctx.not_run(what, "no run of this case")
+        return
+    g = run.case.get("physics", {}).get("gravity", 9.81)
+    w = weir_probe(run).get("crest", 0.3)
+    with ctx.figure("snapshots", f"Weir: particles coloured by pressure at the paper's times ({', '.join(map(str, PAPER_TIMES))} s; "
+                    f"the nearest snapshot). {run.describe()}.", size=(6.6, 7.5)) as fig:
+        snapshot_series(fig, run, PAPER_TIMES, xlim=(0.8, 4.6), ylim=(-0.05, 0.75), ncols=2)
+
+    series, study = ctx.series_runs("dx")
+    with ctx.figure("discharge", f"Weir: discharge per unit width through the crest section against time and "
+                    f"Rehbock's q at the measured head (left; {'; '.join(l for l, _ in series)}), and the rating "
+                    f"curve q(h\u2080) of the samples after the nappe formed against Rehbock (w = {w:g} m) with the "
+                    f"paper's points (right). {run.variant()}.") as fig:
+        ax1, ax2 = fig.add_subplot(121), fig.add_subplot(122)
+        drawn = 0
+        for label, r in series:
+            d = read_csv(r.file("rating.csv") or "")
+            if not d:
+                continue
+            line, = ax1.plot(d["t"], d["q"], lw=0.9, label=f"q, {label}")
+            ax1.plot(d["t"], d["q_rehbock"], lw=0.7, ls="--", color=line.get_color())
+            after = d["t"] >= max(0.3, r.metric("t_impact", 0.3))
+            ax2.plot(d["h0"][after], d["q"][after], ".", ms=2.5, color=line.get_color(), label=label)
+            drawn += 1
+        if not drawn:
+            raise NotRun("no rating.csv in the run folders")
+        ax1.plot([1.0], [0.198], "k*", ms=6, label="paper SPH 0.198")
+        ax1.plot([1.0], [0.183], "kx", ms=5, label="paper FV 0.183")
+        ax1.set_xlabel("t (s)")
+        ax1.set_ylabel("q (m\u00b2/s); dashed: Rehbock at h\u2080(t)")
+        ax1.legend(fontsize=5.5)
+        h = np.linspace(0.05, 0.32, 60)
+        ax2.plot(h, rehbock(h, w, g), "k-", lw=0.8, label="Rehbock")
+        ax2.plot([0.22], [0.198], "k*", ms=6, label="paper SPH")
+        ax2.plot([0.21], [0.183], "kx", ms=5, label="paper FV")
+        ax2.set_xlabel("h\u2080 (m)")
+        ax2.set_ylabel("q (m\u00b2/s)")
+        ax2.legend(fontsize=5.5)
+        ax2.set_title(f"t_end: q = {run.metric('q'):.4g}, Rehbock {run.metric('q_rehbock'):.4g} "
+                      f"({100 * run.metric('q_error'):+.2g} %)")
+
+    with ctx.figure("nappe_profile", f"Weir: lower and upper surface of the nappe against x at the probe's times, "
+                    f"with the plate (grey). {run.describe()}.", size=(6.6, 3.0)) as fig:
+        d = read_csv(run.file("nappe_profiles.csv") or "") or read_csv(run.file("nappe_profile.csv") or "")
+        if not d:
+            raise NotRun("no nappe_profile.csv in the run folder")
+        ax = fig.add_subplot(111)
+        draw_scene(ax, run.case, water=False, probes=False)
+        times = sorted(set(d["t"])) if "t" in d else [None]
+        for t in times:
+            k = d["t"] == t if t is not None else slice(None)
+            line, = ax.plot(d["x"][k], d["y_upper"][k], lw=0.9, label=f"t = {t:g} s" if t is not None else "t_end")
+            ax.plot(d["x"][k], d["y_lower"][k], lw=0.9, ls="--", color=line.get_color())
+        ax.set_xlim(np.nanmin(d["x"]) - 0.1, np.nanmax(d["x"]) + 0.05)
+        ax.set_ylim(-0.02, 0.7)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+        ax.legend(fontsize=5.5, ncol=2)
+
+    with ctx.figure("reservoir_pressure", f"Weir: pressure of the fluid within 3\u0394 of the upstream wall at "
+                    f"t = {run.summary.get('t_end', 0):g} s against \u03c1\u2080 g (\u03b7 - y), \u03b7 the surface "
+                    f"there. {run.describe()}.", size=(4.2, 3.4)) as fig:
+        snaps = run.snapshots()
+        if not snaps:
+            raise NotRun("no snapshot in the run folder")
+        s = run.snapshot_near(snaps[-1][0])
+        x0 = weir_probe(run).get("wall_x", 0.0)
+        col = (s["kind"] == 0) & (s["points"][:, 0] < x0 + 3 * run.dx)
+        if col.sum() < 3:
+            raise NotRun("no fluid next to the upstream wall")
+        y, p = s["points"][col, 1], s["pressure"][col]
+        eta = y.max() + 0.5 * run.dx
+        rho0 = run.case.get("physics", {}).get("rho0", 1000.0)
+        ax = fig.add_subplot(111)
+        ax.plot(p / 1e3, y, ".", ms=3, label="fluid, x < 3\u0394")
+        yy = np.linspace(0, eta, 30)
+        ax.plot(rho0 * g * (eta - yy) / 1e3, yy, "k-", lw=0.8, label="\u03c1\u2080 g (\u03b7 - y)")
+        ax.set_xlabel("p (kPa)")
+        ax.set_ylabel("y (m)")
+        ax.legend(fontsize=6)
+        ax.set_title(f"reservoir_pressure_error = {100 * run.metric('reservoir_pressure_error'):.3g} %")
+    fv_against_sph(ctx, run)
+
+
+def fv_against_sph(ctx, run):
+    """SPH against the finite-volume run (reports/fv/compare.py), when the report is given one."""
+    fv = ctx.options.get("fv_run")
+    if not fv:
+        ctx.not_run("SPH against finite volumes", "no FV run given (make_report.py --fv-run FOLDER)")
+        return
+    try:
+        from fv import compare
+        res = compare.compare(run.folder, fv, os.path.join(ctx.report.figure_dir, "fv"))
+    except Exception as e:  # the comparison never stops the report
+        ctx.not_run("SPH against finite volumes", f"{type(e).__name__}: {e}")
+        return
+    ctx.text(res.get("text", ""))
+    for k, v in res.items():
+        for i, path in enumerate(v if isinstance(v, list) else [v] if k != "text" else []):
+            ctx.report.image(ctx.section, f"weir_fv_{k}_{i}", path,
+                             f"Weir, SPH ({run.describe()}) against FV ({fv}): {k.replace('_', ' ')}.")

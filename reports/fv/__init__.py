@@ -1,0 +1,1 @@
+"""FV (OpenFOAM interFoam) side of the report: compare.py draws SPH against FV."""

@@ -1,0 +1,399 @@
+#!/usr/bin/env python3
+"""SPH against finite volumes (OpenFOAM interFoam, `nappe fv`) on the same weir, same axes.
+
+Reads two run folders (files only): an SPH run (`nappe run`: summary.json, rating.csv,
+nappe_profiles.csv, snapshots.pvd + snapshot_*.vtp, case.toml) and an FV run (`nappe fv`:
+summary.json, rating.csv, nappe_profiles.csv, free_surface.csv, reservoir_pressure.csv,
+case.toml). Functions, each drawing one figure into a file and returning its path:
+
+    free_surface(sph, fv, out_dir, times=PAPER_TIMES) -> [paths]   one picture per time
+    discharge(sph, fv, path)          q(t): section and volume rates, both methods
+    head(sph, fv, path)               h0(t) at the gauge and from the reservoir volume
+    rating(sph, fv, path)             q against h0, both methods, with Rehbock's curve
+    reservoir_pressure(sph, fv, path) p(y) 1.5 dx inside the upstream wall vs hydrostatic
+    differences(sph, fv) -> str       a short text of where they differ
+    compare(sph, fv, out_dir) -> dict  all of the above
+
+Run with Debian's Python (/usr/bin/python3: matplotlib, numpy; vtk only for binary .vtp):
+    /usr/bin/python3 reports/fv/compare.py SPH_RUN FV_RUN OUT_DIR
+"""
+import csv
+import json
+import math
+import os
+import sys
+import tomllib
+import xml.etree.ElementTree as ET
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+
+PAPER_TIMES = [0.14, 0.28, 0.36, 0.44, 0.64, 0.89, 1.0]
+SPH_STYLE = dict(color="tab:blue", label="SPH")
+FV_STYLE = dict(color="tab:red", label="FV (interFoam)")
+
+
+# ---------------------------------------------------------------- reading the run folders
+
+def _csv(path):
+    """Columns of a CSV file (comment lines starting with '#' skipped) as float arrays."""
+    if not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    cols = {}
+    for k in rows[0].keys() if rows else []:
+        cols[k] = np.array([float(r[k]) if r[k] not in ("", "nan", "None") else np.nan for r in rows])
+    return cols
+
+
+def _json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def _case(run):
+    p = os.path.join(run, "case.toml")
+    if not os.path.exists(p):
+        return {}
+    with open(p, "rb") as f:
+        return tomllib.load(f)
+
+
+def _weir_probe(case):
+    return next((p for p in case.get("probe", []) if p.get("type") == "weir_rating"), {})
+
+
+def _pvd(run):
+    """[(time, vtp path)] of an SPH run."""
+    p = os.path.join(run, "snapshots.pvd")
+    if not os.path.exists(p):
+        return []
+    root = ET.parse(p).getroot()
+    return [(float(d.get("timestep")), os.path.join(run, d.get("file"))) for d in root.iter("DataSet")]
+
+
+def _read_vtp(path):
+    """Points (N x 3) and point arrays of a .vtp: nappe writes ASCII; VTK reads anything else."""
+    root = ET.parse(path).getroot()
+    piece = root.find("PolyData/Piece")
+    arrays, pts = {}, None
+    ascii_ok = True
+    for da in piece.iter("DataArray"):
+        if da.get("format") != "ascii":
+            ascii_ok = False
+            break
+    if ascii_ok:
+        pts = np.array(piece.find("Points/DataArray").text.split(), dtype=float).reshape(-1, 3)
+        for da in piece.find("PointData") or []:
+            n = int(da.get("NumberOfComponents", "1"))
+            v = np.array(da.text.split(), dtype=float)
+            arrays[da.get("Name")] = v.reshape(-1, n) if n > 1 else v
+        return pts, arrays
+    import vtk  # noqa: PLC0415
+    from vtk.util.numpy_support import vtk_to_numpy  # noqa: PLC0415
+    r = vtk.vtkXMLPolyDataReader()
+    r.SetFileName(path)
+    r.Update()
+    out = r.GetOutput()
+    pts = vtk_to_numpy(out.GetPoints().GetData())
+    pd = out.GetPointData()
+    for k in range(pd.GetNumberOfArrays()):
+        arrays[pd.GetArrayName(k)] = vtk_to_numpy(pd.GetArray(k))
+    return pts, arrays
+
+
+def _sph_fluid_at(run, t):
+    """(time, x, y, p) of the SPH fluid particles in the snapshot nearest to t, or None."""
+    snaps = _pvd(run)
+    if not snaps:
+        return None
+    ts, path = min(snaps, key=lambda s: abs(s[0] - t))
+    pts, arr = _read_vtp(path)
+    fluid = arr["kind"] == 0 if "kind" in arr else np.ones(len(pts), bool)
+    p = arr.get("pressure", np.full(len(pts), np.nan))
+    return ts, pts[fluid, 0], pts[fluid, 1], p[fluid]
+
+
+def _solids(case):
+    """Outlines of the case's solids as closed (N x 2) arrays."""
+    out = []
+    for s in case.get("solid", []):
+        if "polygon" in s:
+            v = np.array(s["polygon"], dtype=float)
+        elif "rect" in s:
+            x0, y0, x1, y1 = s["rect"]
+            v = np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], dtype=float)
+        else:
+            continue
+        out.append(np.vstack([v, v[:1]]))
+    return out
+
+
+def rehbock(h0, w, g=9.81):
+    """Rehbock (Vischer & Hager 1998): q = (2/3)(0.611 + 0.075 h0/w) sqrt(2g) h0^1.5."""
+    h0 = np.clip(np.asarray(h0, dtype=float), 0, None)
+    return (2.0 / 3.0) * (0.611 + 0.075 * h0 / w) * math.sqrt(2 * g) * h0 ** 1.5
+
+
+def _label(run, s):
+    if s.get("method") == "fv-vof":
+        return f"FV: \u0394 = {s.get('dx', float('nan')) * 100:g} cm, {s.get('cells', 0)} cells"
+    part = s.get("particles", {}).get("fluid", 0)
+    return f"SPH: \u0394 = {s.get('dx', float('nan')) * 100:g} cm, {part} particles"
+
+
+# ---------------------------------------------------------------- figures
+
+def free_surface(sph, fv, out_dir, times=PAPER_TIMES, xlim=(-0.1, 6.5), ylim=(-0.1, 0.9)):
+    """One picture per time: SPH fluid particles and the FV alpha = 0.5 contour, the solids
+    drawn; the SPH snapshot nearest to each time is used (its time is in the title)."""
+    os.makedirs(out_dir, exist_ok=True)
+    fs = _csv(os.path.join(fv, "free_surface.csv"))
+    case = _case(fv) or _case(sph)
+    # Times past both runs' ends are left out.
+    t_max = max(_json(os.path.join(r, "summary.json")).get("t_end", 0) for r in (sph, fv))
+    paths = []
+    for t in [t for t in times if t <= t_max + 1e-9]:
+        fig, ax = plt.subplots(figsize=(9, 1.9))
+        for v in _solids(case):
+            ax.fill(v[:, 0], v[:, 1], color="0.75", lw=0)
+        title = [f"t = {t:g} s"]
+        sp = _sph_fluid_at(sph, t)
+        if sp is not None:
+            ts, x, y, _ = sp
+            ax.scatter(x, y, s=0.3, color=SPH_STYLE["color"], lw=0, rasterized=True)
+            if abs(ts - t) > 1e-6:
+                title.append(f"SPH snapshot at {ts:g} s")
+        else:
+            title.append("no SPH snapshots")
+        if fs:
+            ft = np.unique(fs["t"])
+            if len(ft):
+                tf = ft[np.argmin(abs(ft - t))]
+                k = fs["t"] == tf
+                seg = np.stack([np.column_stack([fs["x0"][k], fs["y0"][k]]), np.column_stack([fs["x1"][k], fs["y1"][k]])], 1)
+                ax.add_collection(LineCollection(seg, colors=FV_STYLE["color"], linewidths=0.9))
+                if abs(tf - t) > 1e-6:
+                    title.append(f"FV fields at {tf:g} s")
+        ax.plot([], [], "o", ms=3, **SPH_STYLE)
+        ax.plot([], [], "-", **FV_STYLE)
+        ax.set_xlim(*xlim)
+        ax.set_ylim(*ylim)
+        ax.set_aspect("equal")
+        ax.set_title("; ".join(title), fontsize=8)
+        ax.tick_params(labelsize=7)
+        ax.legend(fontsize=7, loc="upper right")
+        p = os.path.join(out_dir, f"free_surface_{t:g}.png")
+        fig.savefig(p, dpi=160, bbox_inches="tight")
+        plt.close(fig)
+        paths.append(p)
+    return paths
+
+
+def _series_plot(sph, fv, path, cols, ylabel, ref=None):
+    fig, ax = plt.subplots(figsize=(6, 3.4))
+    for run, style in ((sph, SPH_STYLE), (fv, FV_STYLE)):
+        r = _csv(os.path.join(run, "rating.csv"))
+        if not r:
+            continue
+        s = _json(os.path.join(run, "summary.json"))
+        for col, ls, what in cols:
+            if col in r:
+                ax.plot(r["t"], r[col], ls, color=style["color"], lw=1.2, label=f"{_label(run, s)}: {what}")
+    if ref is not None:
+        ax.axhline(ref[0], color="0.3", lw=0.8, ls=":", label=ref[1])
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.savefig(path, dpi=160, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
+def discharge(sph, fv, path):
+    """q(t) through the crest section and from the downstream volume, both methods."""
+    return _series_plot(sph, fv, path, [("q", "-", "section"), ("q_volume", "--", "volume rate"),
+                                        ("q_rehbock", ":", "Rehbock(h0)")], "q (m\u00b2/s)",
+                        ref=(0.198, "paper's SPH at 1 s: 0.198"))
+
+
+def head(sph, fv, path):
+    """h0(t) at the gauge and from the reservoir's volume, both methods."""
+    return _series_plot(sph, fv, path, [("h0", "-", "gauge"), ("h0_volume", "--", "reservoir volume")],
+                        "h\u2080 (m)", ref=(0.22, "paper's SPH at 1 s: 0.22"))
+
+
+def rating(sph, fv, path):
+    """q against h0 for both methods over their runs, with Rehbock's curve."""
+    case = _case(fv) or _case(sph)
+    w = _weir_probe(case).get("crest", 0.3)
+    g = case.get("physics", {}).get("gravity", 9.81)
+    fig, ax = plt.subplots(figsize=(5, 3.6))
+    hmax = 0.0
+    for run, style in ((sph, SPH_STYLE), (fv, FV_STYLE)):
+        r = _csv(os.path.join(run, "rating.csv"))
+        if not r:
+            continue
+        s = _json(os.path.join(run, "summary.json"))
+        ax.plot(r["h0"], r["q"], ".", ms=2.5, color=style["color"], label=_label(run, s))
+        m = s.get("metrics", {})
+        if m.get("h0") is not None and m.get("q") is not None:
+            ax.plot([m["h0"]], [m["q"]], "o", mfc="none", ms=8, color=style["color"])
+        hmax = max(hmax, np.nanmax(r["h0"]))
+    h = np.linspace(0, max(hmax, 0.3), 100)
+    ax.plot(h, rehbock(h, w, g), "k-", lw=0.9, label="Rehbock")
+    ax.plot([0.22], [0.203], "k+", ms=9, label="paper: Rehbock at 0.22 m")
+    ax.set_xlabel("h\u2080 (m)")
+    ax.set_ylabel("q (m\u00b2/s)")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.savefig(path, dpi=160, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
+def _sph_wall_column(sph):
+    """y, p of the SPH fluid particles in the last snapshot within dx/2 of wall_x + 1.5 dx."""
+    snaps = _pvd(sph)
+    if not snaps:
+        return None
+    s = _json(os.path.join(sph, "summary.json"))
+    wall_x = _weir_probe(_case(sph)).get("wall_x", 0.0)
+    dx = s.get("dx", 0.01)
+    t, x, y, p = _sph_fluid_at(sph, snaps[-1][0])
+    k = abs(x - (wall_x + 1.5 * dx)) < 0.5 * dx
+    o = np.argsort(y[k])
+    return t, y[k][o], p[k][o]
+
+
+def reservoir_pressure(sph, fv, path):
+    """p(y) on the column 1.5 dx inside the upstream wall at the end of both runs, and
+    rho0 g (eta - y) with eta the FV surface on that column."""
+    case = _case(fv) or _case(sph)
+    rho0 = case.get("physics", {}).get("rho0", 1000.0)
+    g = case.get("physics", {}).get("gravity", 9.81)
+    fig, ax = plt.subplots(figsize=(4.2, 4))
+    eta = None
+    rp = os.path.join(fv, "reservoir_pressure.csv")
+    if os.path.exists(rp):
+        with open(rp) as f:
+            head_line = f.readline()
+        r = _csv(rp)
+        try:
+            eta = float(head_line.split("eta =")[1].split()[0])
+            t_fv = float(head_line.split("t =")[1].split()[0])
+        except (IndexError, ValueError):
+            t_fv = float("nan")
+        if r:
+            k = r["y"] <= (eta + 0.05 if eta is not None and math.isfinite(eta) else np.inf)  # the water and a little air
+            ax.plot(r["p"][k], r["y"][k], "-", color=FV_STYLE["color"], label=f"FV at {t_fv:g} s")
+    sp = _sph_wall_column(sph)
+    if sp is not None:
+        t, y, p = sp
+        ax.plot(p, y, ".", ms=3, color=SPH_STYLE["color"], label=f"SPH at {t:g} s")
+        if eta is None and len(y):
+            eta = y.max() + 0.5 * _json(os.path.join(sph, "summary.json")).get("dx", 0.01)
+    if eta is not None and math.isfinite(eta):
+        yy = np.linspace(0, eta, 50)
+        ax.plot(rho0 * g * (eta - yy), yy, "k:", lw=1, label=f"\u03c1\u2080 g (\u03b7 \u2212 y), \u03b7 = {eta:.3f} m")
+    ax.set_xlabel("p (Pa)")
+    ax.set_ylabel("y (m)")
+    ax.set_ylim(bottom=0)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.savefig(path, dpi=160, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
+# ---------------------------------------------------------------- the text
+
+def _profile_gap(sph, fv):
+    """Mean |difference| of the nappe's upper and lower surfaces at the last common profile
+    time (FV columns matched to the nearest SPH bin), or None."""
+    a, b = _csv(os.path.join(sph, "nappe_profiles.csv")), _csv(os.path.join(fv, "nappe_profiles.csv"))
+    if not a or not b or not len(a.get("t", [])) or not len(b.get("t", [])):
+        return None
+    common = sorted(set(np.round(a["t"], 6)) & set(np.round(b["t"], 6)))
+    if not common:
+        return None
+    t = common[-1]
+    ka, kb = np.round(a["t"], 6) == t, np.round(b["t"], 6) == t
+    xa = a["x"][ka]
+    du, dl = [], []
+    for x, lo, up in zip(b["x"][kb], b["y_lower"][kb], b["y_upper"][kb]):
+        i = np.argmin(abs(xa - x))
+        du.append(abs(a["y_upper"][ka][i] - up))
+        dl.append(abs(a["y_lower"][ka][i] - lo))
+    return t, float(np.mean(du)), float(np.mean(dl)), len(du)
+
+
+def differences(sph, fv):
+    """A short text, one sentence per quantity, of where SPH and FV agree and differ."""
+    s, f = _json(os.path.join(sph, "summary.json")), _json(os.path.join(fv, "summary.json"))
+    ms, mf = s.get("metrics", {}), f.get("metrics", {})
+
+    def val(m, k):
+        v = m.get(k)
+        return float("nan") if v is None else float(v)
+
+    def rel(a, b):
+        return (a / b - 1) * 100 if b else float("nan")
+
+    out = [f"SPH ({_label(sph, s)}, t_end {s.get('t_end')} s) against FV ({_label(fv, f)}, t_end {f.get('t_end')} s)."]
+    ti_s, ti_f = val(ms, "t_impact"), val(mf, "t_impact")
+    out.append(f"The nappe reaches the floor at {ti_s:.3f} s (SPH) and {ti_f:.3f} s (FV), a difference of "
+               f"{(ti_s - ti_f) * 1000:+.0f} ms (paper: 0.28 s and 0.29 s).")
+    h_s, h_f = val(ms, "h0"), val(mf, "h0")
+    out.append(f"Head over the crest h0 = {h_s:.4f} m (SPH) and {h_f:.4f} m (FV) ({rel(h_s, h_f):+.1f} %); from the "
+               f"reservoir volume {val(ms, 'h0_volume'):.4f} and {val(mf, 'h0_volume'):.4f} m.")
+    q_s, q_f = val(ms, "q"), val(mf, "q")
+    out.append(f"Discharge through the crest q = {q_s:.4f} (SPH) and {q_f:.4f} m\u00b2/s (FV) ({rel(q_s, q_f):+.1f} %); "
+               f"from the downstream volume {val(ms, 'q_volume'):.4f} and {val(mf, 'q_volume'):.4f} m\u00b2/s "
+               f"(the two estimates differ by {val(ms, 'q_methods_difference') * 100:+.1f} % in SPH and "
+               f"{val(mf, 'q_methods_difference') * 100:+.1f} % in FV).")
+    out.append(f"Against Rehbock at each method's own h0: {val(ms, 'q_error') * 100:+.1f} % (SPH) and "
+               f"{val(mf, 'q_error') * 100:+.1f} % (FV) (paper at 1 s: SPH 0.198, FV 0.183 m\u00b2/s; Rehbock at "
+               f"0.22 m: 0.203 m\u00b2/s).")
+    out.append(f"Reservoir pressure at the upstream wall departs from hydrostatic by {val(ms, 'reservoir_pressure_error') * 100:.2f} % "
+               f"(SPH, L2 over rho0 g H) and {val(mf, 'reservoir_pressure_error') * 100:.2f} % (FV).")
+    gap = _profile_gap(sph, fv)
+    if gap:
+        t, du, dl, n = gap
+        out.append(f"The nappe's upper and lower surfaces at t = {t:g} s differ by {du * 100:.1f} and {dl * 100:.1f} cm on "
+                   f"average over {n} columns.")
+    out.append(f"Cost: SPH {s.get('steps', 0)} steps, {s.get('cpu_seconds', 0):.0f} CPU-s ({s.get('threads', 1)} threads); "
+               f"FV {f.get('steps', 0)} steps, {f.get('cpu_seconds', 0):.0f} CPU-s ({f.get('np', 1)} rank(s)).")
+    if abs(float(s.get("dx", 0)) - float(f.get("dx", 0))) > 1e-12 or abs(float(s.get("t_end", 0)) - float(f.get("t_end", 0))) > 1e-9:
+        out.append("Note: the two runs differ in resolution or end time; the window means are not at the same state.")
+    return " ".join(out)
+
+
+def compare(sph, fv, out_dir, times=PAPER_TIMES):
+    """Every figure and the text; returns {'free_surface': [paths], 'discharge': path, ...,
+    'text': str}."""
+    os.makedirs(out_dir, exist_ok=True)
+    return {
+        "free_surface": free_surface(sph, fv, out_dir, times),
+        "discharge": discharge(sph, fv, os.path.join(out_dir, "discharge.png")),
+        "head": head(sph, fv, os.path.join(out_dir, "head.png")),
+        "rating": rating(sph, fv, os.path.join(out_dir, "rating.png")),
+        "reservoir_pressure": reservoir_pressure(sph, fv, os.path.join(out_dir, "reservoir_pressure.png")),
+        "text": differences(sph, fv),
+    }
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 4:
+        sys.exit(__doc__)
+    res = compare(*sys.argv[1:4])
+    print(res["text"])
+    for k, v in res.items():
+        if k != "text":
+            print(k, v)

@@ -1,0 +1,119 @@
+#!/usr/bin/env python3
+"""Renders verification-report.pdf from run folders and study folders (files only).
+
+    make_report.py --studies DIR [--studies DIR ...] [--runs DIR ...] --source SRC
+                   --out verification-report.pdf [--manifest manifest.json] [--bench FILE ...]
+                   [--reference DIR ...]
+
+--studies: folders holding study folders (study.json; `nappe study --out`), --runs: folders
+holding run folders (summary.json; e.g. build/runs-ctest), --source: the source tree (case
+folders with their reference data; git commit), --bench: Google Benchmark JSON files
+(bench/results.json; the first that exists is used). The manifest lists every section and
+figure with its status (ok / not run / failed) and size, and the page count.
+
+Sections: title page; summary of every check; one section per case (setup drawing, the case
+module's figures from reports/cases/<case>.py, convergence over Δ with the GCI table,
+accuracy against cost); stability (critical CFL); performance; inputs. Missing inputs make a
+section say "not run"; nothing missing stops the report.
+"""
+import argparse
+import json
+import os
+import sys
+import traceback
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import cases  # noqa: E402
+from nappe_report import sections  # noqa: E402
+from nappe_report.context import CaseContext  # noqa: E402
+from nappe_report.data import discover  # noqa: E402
+from nappe_report.document import Report, esc  # noqa: E402
+
+
+def guarded(rep, section, what, fn, *args):
+    """Runs one part of the report; an exception becomes a 'failed' entry, never a crash."""
+    try:
+        return fn(*args)
+    except Exception as e:  # noqa: BLE001 - the report must always be written
+        traceback.print_exc()
+        section.figures.append({"name": what, "status": "failed", "reason": f"{type(e).__name__}: {e}", "bytes": 0})
+        rep.text(section, f"<b>{esc(what)} failed</b>: {esc(type(e).__name__)}: {esc(e)}")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--studies", action="append", default=[])
+    ap.add_argument("--runs", action="append", default=[])
+    ap.add_argument("--source", default=os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    ap.add_argument("--bench", action="append", default=[])
+    ap.add_argument("--reference", action="append", default=[])
+    ap.add_argument("--out", default="verification-report.pdf")
+    ap.add_argument("--manifest", default=None)
+    ap.add_argument("--title", default="nappe: verification and validation report")
+    ap.add_argument("--fv-run", default=None, help="a `nappe fv` run folder of the weir: SPH against FV figures")
+    a = ap.parse_args(argv)
+
+    studies, loose = discover(a.studies, a.runs)
+    # Loose run folders count only for the project's cases (build/runs-ctest also holds the
+    # reliability tests' scratch runs).
+    def is_case(name):
+        return name in cases.KNOWN or any(os.path.exists(os.path.join(a.source, top, name, "case.toml"))
+                                          for top in ("verification", "validation"))
+    loose = [r for r in loose if is_case(r.case_name)]
+    all_runs, seen = [], set()
+    for r in loose + [r for s in studies for r in s.runs()]:
+        if r.folder not in seen:
+            seen.add(r.folder)
+            all_runs.append(r)
+    names = list(cases.KNOWN)
+    names += sorted({r.case_name for r in all_runs} - set(names))
+
+    out_dir = os.path.dirname(os.path.abspath(a.out))
+    os.makedirs(out_dir, exist_ok=True)
+    rep = Report(os.path.splitext(os.path.abspath(a.out))[0] + "_figures")
+    rep.section("Title page", level=0)
+    checks_sec = rep.section("Summary of the checks")
+
+    contexts = []
+    for k, name in enumerate(names, start=1):
+        mod = cases.module_for(name)
+        sec = rep.section(f"{k}. {getattr(mod, 'TITLE', None) or name} ({name})")
+        ctx = CaseContext(rep, sec, name, [r for r in all_runs if r.case_name == name],
+                          [s for s in studies if s.case_name == name], a.source, a.reference,
+                          {"fv_run": a.fv_run})
+        contexts.append(ctx)
+        if getattr(mod, "INTRO", None):
+            ctx.text(mod.INTRO)
+        if ctx.primary is None:
+            ctx.text("<b>Not run</b>: no run folder or study of this case was found.")
+        guarded(rep, sec, f"{name}: setup", sections.case_generic, ctx)
+        guarded(rep, sec, f"{name}: case figures", mod.build, ctx)
+        ctx.section = rep.section(f"{k}.1 {name}: convergence over \u0394", level=2)
+        guarded(rep, ctx.section, f"{name}: convergence", sections.case_convergence, ctx)
+        ctx.section = rep.section(f"{k}.2 {name}: accuracy against cost", level=2)
+        guarded(rep, ctx.section, f"{name}: accuracy against cost", sections.case_cost, ctx)
+
+    guarded(rep, checks_sec, "summary of the checks", sections.checks_table, rep, checks_sec, contexts)
+    sec = rep.section("Stability: critical CFL")
+    guarded(rep, sec, "stability", sections.stability, rep, sec, studies)
+    benches = a.bench or [os.path.join(a.source, "bench", "results.json")]
+    sec = rep.section("Performance")
+    guarded(rep, sec, "performance", sections.performance, rep, sec, contexts, studies, benches)
+    sec = rep.section("Inputs of this report")
+    guarded(rep, sec, "inputs", sections.inputs, rep, sec, studies, loose)
+
+    pages = rep.render(a.out, a.title, sections.title_lines(all_runs, studies, a.source))
+    manifest = rep.manifest(a.out)
+    if a.manifest:
+        with open(a.manifest, "w") as f:
+            json.dump(manifest, f, indent=2)
+    n_fig = sum(1 for s in manifest["sections"] for f in s["figures"] if f["status"] == "ok")
+    n_missing = sum(1 for s in manifest["sections"] for f in s["figures"] if f["status"] != "ok")
+    print(f"wrote {a.out}: {pages} pages, {n_fig} figures, {n_missing} not run or failed "
+          f"({len(studies)} studies, {len(all_runs)} runs)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,233 @@
+// The OpenFOAM case files (foam_case.hpp). Dictionaries follow interFoam's laminar damBreak
+// tutorial of OpenFOAM v1912 (PIMPLE, 3 pressure correctors, MULES with 2 alpha correctors,
+// vanLeer for alpha), with this case's box, phases, gravity and sampling.
+#include "fv/foam_case.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace fs = std::filesystem;
+
+namespace nappe::fv {
+
+namespace {
+
+void put(const fs::path& file, const std::string& text) {
+  fs::create_directories(file.parent_path());
+  std::ofstream out(file);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+std::string dict(const std::string& object, const std::string& body, const std::string& location = "system") {
+  return foam_header("dictionary", object, location) + body;
+}
+
+std::string block_mesh(const Grid& g) {
+  const double z = 0.5 * g.dx, x1 = g.x1(), y1 = g.y1();
+  return dict("blockMeshDict", fmt::format(R"(convertToMeters 1;
+
+vertices
+(
+    ({0:.17g} {1:.17g} {4:.17g}) ({2:.17g} {1:.17g} {4:.17g}) ({2:.17g} {3:.17g} {4:.17g}) ({0:.17g} {3:.17g} {4:.17g})
+    ({0:.17g} {1:.17g} {5:.17g}) ({2:.17g} {1:.17g} {5:.17g}) ({2:.17g} {3:.17g} {5:.17g}) ({0:.17g} {3:.17g} {5:.17g})
+);
+
+// One block: cell (i, j) is cell number i + nx j.
+blocks ( hex (0 1 2 3 4 5 6 7) ({6} {7} 1) simpleGrading (1 1 1) );
+
+edges ();
+
+boundary
+(
+    walls        {{ type wall;  faces ( (0 4 7 3) (2 6 5 1) (1 5 4 0) ); }}
+    atmosphere   {{ type patch; faces ( (3 7 6 2) ); }}
+    frontAndBack {{ type empty; faces ( (0 3 2 1) (4 5 6 7) ); }}
+);
+
+mergePatchPairs ();
+)",
+                                           g.x0, g.y0, x1, y1, -z, z, g.nx, g.ny));
+}
+
+const char* kSchemes = R"(ddtSchemes      { default Euler; }
+gradSchemes     { default Gauss linear; }
+divSchemes
+{
+    div(rhoPhi,U)   Gauss linearUpwind grad(U);
+    div(phi,alpha)  Gauss vanLeer;
+    div(phirb,alpha) Gauss linear;
+    div(((rho*nuEff)*dev2(T(grad(U))))) Gauss linear;
+}
+laplacianSchemes { default Gauss linear corrected; }
+interpolationSchemes { default linear; }
+snGradSchemes   { default corrected; }
+)";
+
+const char* kSolution = R"(solvers
+{
+    "alpha.water.*"
+    {
+        nAlphaCorr      2;
+        nAlphaSubCycles 1;
+        cAlpha          1;
+        MULESCorr       yes;
+        nLimiterIter    3;
+        solver          smoothSolver;
+        smoother        symGaussSeidel;
+        tolerance       1e-8;
+        relTol          0;
+    }
+    "pcorr.*"    { solver PCG; preconditioner DIC; tolerance 1e-5; relTol 0; }
+    p_rgh        { solver GAMG; smoother DIC; tolerance 1e-7; relTol 0.05; }
+    p_rghFinal   { $p_rgh; relTol 0; }
+    "U.*"        { solver smoothSolver; smoother symGaussSeidel; tolerance 1e-6; relTol 0; }
+}
+
+PIMPLE
+{
+    momentumPredictor no;
+    nOuterCorrectors 1;
+    nCorrectors     3;
+    nNonOrthogonalCorrectors 0;
+}
+
+relaxationFactors { equations { ".*" 1; } }
+)";
+
+std::string topo_set(const Plan& plan) {
+  std::string body = "actions\n(\n";
+  for (const auto& z : plan.zones)
+    body += fmt::format(
+        "    {{ name {0}; type cellSet; action new; source boxToCell; sourceInfo {{ box ({1:.17g} {2:.17g} -1) "
+        "({3:.17g} {4:.17g} 1); }} }}\n"
+        "    {{ name {0}; type cellZoneSet; action new; source setToCellZone; sourceInfo {{ set {0}; }} }}\n",
+        z.name, z.x0, z.y0, z.x1, z.y1);
+  return dict("topoSetDict", body + ");\n");
+}
+
+std::string functions(const Grid& g, const Plan& plan, const FoamSettings& s) {
+  std::string f = "functions\n{\n";
+  if (!plan.columns.empty()) {
+    f += fmt::format(
+        "    columns\n    {{\n        type probes; libs (\"libsampling.so\");\n"
+        "        writeControl adjustableRunTime; writeInterval {:.17g};\n"
+        "        fixedLocations true; interpolationScheme cell;\n        fields (alpha.water U p);\n"
+        "        probeLocations\n        (\n",
+        s.sample_interval);
+    for (const auto& c : plan.columns)
+      for (int j : c.rows) f += fmt::format("            ({:.17g} {:.17g} 0)\n", g.xc(c.i), g.yc(j));
+    f += "        );\n    }\n";
+  }
+  for (const auto& z : plan.zones)
+    f += fmt::format(
+        "    {0}\n    {{\n        type volFieldValue; libs (\"libfieldFunctionObjects.so\");\n"
+        "        {1}\n        writeFields false; log false;\n"
+        "        regionType cellZone; name {0}; operation {2}; fields (alpha.water);\n    }}\n",
+        z.name, z.every_step ? "writeControl timeStep; writeInterval 1;"
+                             : fmt::format("writeControl adjustableRunTime; writeInterval {:.17g};", s.sample_interval),
+        z.operation);
+  return f + "}\n";
+}
+
+}  // namespace
+
+std::string foam_header(const std::string& cls, const std::string& object, const std::string& location) {
+  return fmt::format(
+      "/* Written by nappe fv (solver/fv): OpenFOAM v1912, interFoam. */\n"
+      "FoamFile\n{{\n    version 2.0;\n    format ascii;\n    class {};\n{}    object {};\n}}\n\n",
+      cls, location.empty() ? "" : fmt::format("    location \"{}\";\n", location), object);
+}
+
+void write_case(const fs::path& dir, const Case& c, const Grid& g, const Plan& plan, const FoamSettings& s) {
+  put(dir / "system/blockMeshDict", block_mesh(g));
+  put(dir / "system/fvSchemes", dict("fvSchemes", kSchemes));
+  put(dir / "system/fvSolution", dict("fvSolution", kSolution));
+  put(dir / "system/topoSetDict", topo_set(plan));
+  put(dir / "system/decomposeParDict",
+      // Slices along x (the flume is long and low); Debian's scotch decomposition is a stub.
+      dict("decomposeParDict", fmt::format("numberOfSubdomains {0};\nmethod simple;\n"
+                                           "simpleCoeffs {{ n ({0} 1 1); delta 0.001; }}\n",
+                                           std::max(1, s.np))));
+  write_control_dict(dir, g, plan, s, 0.0, plan.field_times.empty() ? c.t_end : plan.field_times.front());
+  put(dir / "constant/g", foam_header("uniformDimensionedVectorField", "g", "constant") +
+                              fmt::format("dimensions [0 1 -2 0 0 0 0];\nvalue (0 {:.17g} 0);\n", -c.gravity));
+  // p is gauge pressure from the top of the mesh: p = p_rgh + rho g (hRef - y).
+  put(dir / "constant/hRef", foam_header("uniformDimensionedScalarField", "hRef", "constant") +
+                                 fmt::format("dimensions [0 1 0 0 0 0 0];\nvalue {:.17g};\n", g.y1()));
+  put(dir / "constant/transportProperties",
+      dict("transportProperties",
+           fmt::format("phases (water air);\n\nwater {{ transportModel Newtonian; nu {:.17g}; rho {:.17g}; }}\n"
+                       "air   {{ transportModel Newtonian; nu {:.17g}; rho {:.17g}; }}\n\nsigma 0;\n",
+                       s.nu_water, c.rho0, s.nu_air, s.rho_air),
+           "constant"));
+  put(dir / "constant/turbulenceProperties", dict("turbulenceProperties", "simulationType laminar;\n", "constant"));
+}
+
+void write_fluid_set(const fs::path& dir, const Grid& g) {
+  std::string set;
+  std::size_t n = 0;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i)
+      if (g.fluid[g.index(i, j)]) {
+        set += std::to_string(g.index(i, j)) + "\n";
+        ++n;
+      }
+  put(dir / "constant/polyMesh/sets/fluid",
+      foam_header("cellSet", "fluid", "constant/polyMesh/sets") + fmt::format("{}\n(\n{})\n", n, set));
+}
+
+void write_control_dict(const fs::path& dir, const Grid& g, const Plan& plan, const FoamSettings& s, double start,
+                        double end) {
+  put(dir / "system/controlDict",
+      dict("controlDict", fmt::format(R"(application     interFoam;
+startFrom       latestTime;
+startTime       0;
+stopAt          endTime;
+endTime         {0:.17g};
+deltaT          {1:.17g};
+writeControl    adjustableRunTime;
+writeInterval   {2:.17g};
+purgeWrite      0;
+writeFormat     ascii;
+writePrecision  10;
+writeCompression off;
+timeFormat      general;
+timePrecision   10;
+runTimeModifiable no;
+adjustTimeStep  yes;
+maxCo           {3:.17g};
+maxAlphaCo      {4:.17g};
+maxDeltaT       {5:.17g};
+
+)",
+                                      end, std::min(1e-4, s.max_dt), end - start, s.max_co, s.max_alpha_co, s.max_dt) +
+                              functions(g, plan, s)));
+}
+
+void write_initial_fields(const fs::path& dir, const Grid& g, const std::vector<std::size_t>& cells) {
+  std::string alpha;
+  alpha.reserve(cells.size() * 2);
+  for (std::size_t k : cells) alpha += g.water[k] ? "1\n" : "0\n";
+  put(dir / "0/alpha.water", foam_header("volScalarField", "alpha.water", "0") +
+                                 fmt::format("dimensions [0 0 0 0 0 0 0];\n\ninternalField nonuniform List<scalar>\n"
+                                             "{}\n(\n{});\n\nboundaryField\n{{\n"
+                                             "    walls        {{ type zeroGradient; }}\n"
+                                             "    atmosphere   {{ type inletOutlet; inletValue uniform 0; value uniform 0; }}\n"
+                                             "    frontAndBack {{ type empty; }}\n}}\n",
+                                             cells.size(), alpha));
+  put(dir / "0/U", foam_header("volVectorField", "U", "0") +
+                       "dimensions [0 1 -1 0 0 0 0];\n\ninternalField uniform (0 0 0);\n\nboundaryField\n{\n"
+                       "    walls        { type noSlip; }\n"
+                       "    atmosphere   { type pressureInletOutletVelocity; value uniform (0 0 0); }\n"
+                       "    frontAndBack { type empty; }\n}\n");
+  put(dir / "0/p_rgh", foam_header("volScalarField", "p_rgh", "0") +
+                           "dimensions [1 -1 -2 0 0 0 0];\n\ninternalField uniform 0;\n\nboundaryField\n{\n"
+                           "    walls        { type fixedFluxPressure; value uniform 0; }\n"
+                           "    atmosphere   { type totalPressure; p0 uniform 0; value uniform 0; }\n"
+                           "    frontAndBack { type empty; }\n}\n");
+}
+
+}  // namespace nappe::fv

@@ -1,0 +1,45 @@
+#pragma once
+// Writes the OpenFOAM (v1912, interFoam) case for a nappe case: the blockMesh box, the cellSet
+// of the cells to keep (subsetMesh removes the rest: the solids, exposed faces become the
+// patch `walls`), topoSet's cell zones, laminar two-phase properties (water rho0, air 1 kg/m3,
+// no surface tension: the SPH has none), gravity, adaptive time stepping (maxCo, maxAlphaCo),
+// the sampling function objects, and, once the mesh exists, the initial fields.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "fv/grid.hpp"
+#include "fv/plan.hpp"
+#include "io/case.hpp"
+
+namespace nappe::fv {
+
+struct FoamSettings {
+  double max_co = 0.5, max_alpha_co = 0.5;
+  double max_dt = 0.01;           // s, cap on the adaptive step
+  double sample_interval = 0.01;  // s, probes and volumes (the case's output_interval)
+  double rho_air = 1.0, nu_water = 1e-6, nu_air = 1.48e-5;
+  int np = 1;                     // subdomains (decomposePar, slices in x)
+};
+
+// system/ (blockMeshDict, fvSchemes, fvSolution, topoSetDict, decomposeParDict, controlDict
+// for the first segment), constant/ (g, hRef, transportProperties, turbulenceProperties).
+void write_case(const std::filesystem::path& dir, const Case& c, const Grid& g, const Plan& plan,
+                const FoamSettings& s);
+
+// constant/polyMesh/sets/fluid: the cells to keep, in blockMesh's numbering (i fastest,
+// then j). Written after blockMesh, which empties constant/polyMesh.
+void write_fluid_set(const std::filesystem::path& dir, const Grid& g);
+
+// controlDict for one segment of the run: from the latest time to `end`, writing the fields
+// exactly at `end` (adjustableRunTime with writeInterval = end - start).
+void write_control_dict(const std::filesystem::path& dir, const Grid& g, const Plan& plan, const FoamSettings& s,
+                        double start, double end);
+
+// 0/alpha.water, 0/U, 0/p_rgh. `cells[k]` is the lattice index of OpenFOAM cell k.
+void write_initial_fields(const std::filesystem::path& dir, const Grid& g, const std::vector<std::size_t>& cells);
+
+// The standard FoamFile header.
+std::string foam_header(const std::string& cls, const std::string& object, const std::string& location = "");
+
+}  // namespace nappe::fv

@@ -1,0 +1,219 @@
+// `nappe fv` (fv_run.hpp): finds OpenFOAM, writes the case, runs its tools one after the
+// other (each with its log in openfoam/log.<tool>), then hands over to fv/results.
+#include "fv/fv_run.hpp"
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "fv/foam_case.hpp"
+#include "fv/grid.hpp"
+#include "fv/plan.hpp"
+#include "fv/results.hpp"
+#include "io/case_file.hpp"
+
+namespace fs = std::filesystem;
+
+namespace nappe::fv {
+
+namespace {
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char ch : s) q += ch == '\'' ? std::string("'\\''") : std::string(1, ch);
+  return q + "'";
+}
+
+bool on_path(const std::string& tool) {
+  const char* path = std::getenv("PATH");
+  if (!path) return false;
+  std::stringstream ss(path);
+  std::string dir;
+  while (std::getline(ss, dir, ':'))
+    if (!dir.empty() && ::access((fs::path(dir) / tool).c_str(), X_OK) == 0) return true;
+  return false;
+}
+
+double children_cpu_seconds() {
+  rusage ru{};
+  getrusage(RUSAGE_CHILDREN, &ru);
+  return double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
+std::string tail(const fs::path& file, int lines) {
+  std::ifstream in(file);
+  std::vector<std::string> all;
+  for (std::string l; std::getline(in, l);) all.push_back(l);
+  std::string out;
+  for (std::size_t k = all.size() > std::size_t(lines) ? all.size() - lines : 0; k < all.size(); ++k) out += all[k] + "\n";
+  return out;
+}
+
+// Runs `cmd` (an OpenFOAM tool and its arguments) in `dir` with the environment `env`,
+// appending its output to dir/log.<name>. Returns the exit status.
+int run_tool(const fs::path& dir, const std::string& env, const std::string& name, const std::string& cmd) {
+  const std::string line = fmt::format("cd {} && {{ {} {} ; }} >> {} 2>&1 < /dev/null", quote(dir.string()), env, cmd,
+                                       quote("log." + name));
+  const int rc = std::system(("/bin/sh -c " + quote(line)).c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 128;
+}
+
+long count_steps(const fs::path& log) {
+  std::ifstream in(log);
+  long n = 0;
+  for (std::string l; std::getline(in, l);)
+    if (l.rfind("Time = ", 0) == 0) ++n;
+  return n;
+}
+
+std::string foam_version(const std::string& env) {
+  FILE* p = ::popen(("/bin/sh -c " + quote(env + " foamVersion 2>/dev/null || true")).c_str(), "r");
+  std::string v;
+  if (p) {
+    char buf[256];
+    while (std::fgets(buf, sizeof buf, p)) v += buf;
+    ::pclose(p);
+  }
+  while (!v.empty() && std::isspace(static_cast<unsigned char>(v.back()))) v.pop_back();
+  if (v.empty()) {
+    // Debian's package has no foamVersion script: the API level is in etc/bashrc.
+    std::ifstream in("/usr/share/openfoam/etc/bashrc");
+    for (std::string l; std::getline(in, l);)
+      if (l.rfind("export WM_PROJECT_VERSION=", 0) == 0) v = l.substr(26);
+  }
+  return v.empty() ? "(unknown version)" : v;
+}
+
+}  // namespace
+
+std::optional<std::string> find_openfoam() {
+  // Open MPI refuses root without these (CI runs as root).
+  const std::string mpi = "export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;";
+  if (const char* rc = std::getenv("NAPPE_OPENFOAM_BASHRC"); rc && *rc)
+    return fs::exists(rc) ? std::optional<std::string>(mpi + " . " + quote(rc) + " >/dev/null 2>&1;") : std::nullopt;
+  if (on_path("interFoam") && on_path("blockMesh")) {
+    if (const char* d = std::getenv("WM_PROJECT_DIR"); d && fs::exists(fs::path(d) / "etc" / "controlDict")) return mpi;
+    if (fs::exists("/usr/share/openfoam/etc/controlDict")) return mpi + " export WM_PROJECT_DIR=/usr/share/openfoam;";
+  }
+  // OpenCFD's own packages: /usr/lib/openfoam/openfoamNNNN/etc/bashrc.
+  if (fs::is_directory("/usr/lib/openfoam"))
+    for (const auto& e : fs::directory_iterator("/usr/lib/openfoam"))
+      if (fs::exists(e.path() / "etc" / "bashrc"))
+        return mpi + " . " + quote((e.path() / "etc" / "bashrc").string()) + " >/dev/null 2>&1;";
+  return std::nullopt;
+}
+
+std::string openfoam_install_hint() {
+  return "OpenFOAM (interFoam, blockMesh) was not found. Install Debian's package: `apt-get install -y openfoam` "
+         "(v1912 in Debian 12; tools/setup.sh installs it), or set NAPPE_OPENFOAM_BASHRC to an OpenFOAM etc/bashrc.";
+}
+
+int run_fv(const Case& c, const FvOptions& opt) {
+  const auto env = find_openfoam();
+  if (!env) {
+    std::fprintf(stderr, "nappe fv: %s\n", openfoam_install_hint().c_str());
+    return kFoamMissing;
+  }
+  const auto t_start = std::chrono::steady_clock::now();
+  const double cpu0 = children_cpu_seconds();
+  const Grid g = make_grid(c, c.dx, opt.top);
+  if (double(g.nx) * g.ny > 5e7)
+    throw CaseError(fmt::format("{}: dx = {} m gives a {} x {} lattice for the FV mesh: use a larger dx", c.source_path,
+                                c.dx, g.nx, g.ny));
+  if (g.fluid_cells() < 4 || (std::isfinite(opt.top) && opt.top < g.y0 + 2 * c.dx))
+    throw CaseError(fmt::format("{}: the FV mesh (top at {} m) holds {} cells: raise --top or use a smaller dx",
+                                c.source_path, g.y1(), g.fluid_cells()));
+  const fs::path out = fs::absolute(opt.out_dir), foam = out / "openfoam";
+  fs::remove_all(foam);
+  fs::create_directories(foam);
+  const Plan plan = make_plan(c, g, c.t_end);
+  FoamSettings s;
+  s.max_co = opt.max_co;
+  s.max_alpha_co = opt.max_alpha_co;
+  s.np = opt.np;
+  s.sample_interval = c.output_interval;
+  s.max_dt = std::min(0.01, c.output_interval);
+  const auto counts = solid_cell_counts(c, g);
+  for (std::size_t k = 0; k < counts.size(); ++k)
+    if (counts[k] == 0)
+      std::fprintf(stderr, "nappe fv: warning: solid '%s' is thinner than a cell at dx = %g m and left no cell\n",
+                   c.solids[k].name.c_str(), c.dx);
+  for (const auto& sk : plan.skipped) std::fprintf(stderr, "nappe fv: probe %s has no FV counterpart; skipped\n", sk.c_str());
+  write_case(foam, c, g, plan, s);
+  std::ofstream(out / "case.toml") << resolved_toml(c);
+
+  RunInfo info;
+  info.np = opt.np;
+  info.cells = g.fluid_cells();
+  info.openfoam_version = foam_version(*env);
+  auto say = [&](const std::string& msg) {
+    if (opt.progress) std::fprintf(stderr, "nappe fv: %s\n", msg.c_str());
+  };
+  auto fail = [&](const std::string& tool) {
+    std::fprintf(stderr, "nappe fv: %s failed; see %s\n%s", tool.c_str(), (foam / ("log." + tool)).c_str(),
+                 tail(foam / ("log." + tool), 15).c_str());
+    return kFoamFailed;
+  };
+
+  say(fmt::format("{} x {} lattice of {:g} m, {} cells in the mesh, OpenFOAM {} in {}", g.nx, g.ny, g.dx,
+                  g.fluid_cells(), info.openfoam_version, foam.string()));
+  if (run_tool(foam, *env, "blockMesh", "blockMesh") != 0) return fail("blockMesh");
+  write_fluid_set(foam, g);  // after blockMesh, which empties constant/polyMesh
+  if (run_tool(foam, *env, "subsetMesh", "subsetMesh fluid -patch walls -overwrite") != 0) return fail("subsetMesh");
+  if (run_tool(foam, *env, "checkMesh", "checkMesh") != 0) return fail("checkMesh");
+  if (!plan.zones.empty() && run_tool(foam, *env, "topoSet", "topoSet") != 0) return fail("topoSet");
+  fs::create_directories(foam / "0");
+  if (run_tool(foam, *env, "postProcess", "postProcess -func writeCellCentres -time 0") != 0) return fail("postProcess");
+  const std::vector<std::size_t> cells = read_cell_map(foam, g);
+  write_initial_fields(foam, g, cells);
+  for (const char* f : {"Cx", "Cy", "Cz"}) fs::remove(foam / "0" / f);
+  if (opt.mesh_only) {
+    info.status = "mesh_only";
+    say("mesh and initial fields written (--mesh-only)");
+    return 0;
+  }
+
+  const bool par = opt.np > 1;
+  if (par && run_tool(foam, *env, "decomposePar", "decomposePar -force") != 0) return fail("decomposePar");
+  const std::string solver =
+      par ? fmt::format("mpirun --oversubscribe -np {} interFoam -parallel", opt.np) : std::string("interFoam");
+  double t_prev = 0;
+  for (std::size_t k = 0; k < plan.field_times.size(); ++k) {
+    const double t_next = plan.field_times[k];
+    write_control_dict(foam, g, plan, s, t_prev, t_next);
+    if (run_tool(foam, *env, "interFoam", solver) != 0) {
+      info.status = "failed";
+      info.diagnosis = fmt::format("interFoam failed in the segment {} s to {} s; see openfoam/log.interFoam", t_prev, t_next);
+      fail("interFoam");
+      break;
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    say(fmt::format("t = {:g} s ({}/{}), {} steps, {:.1f} s wall", t_next, k + 1, plan.field_times.size(),
+                    count_steps(foam / "log.interFoam"), wall));
+    t_prev = t_next;
+  }
+  if (par && run_tool(foam, *env, "reconstructPar", "reconstructPar") != 0) return fail("reconstructPar");
+
+  info.steps = count_steps(foam / "log.interFoam");
+  info.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  info.cpu_seconds = children_cpu_seconds() - cpu0;
+  const auto m = write_results(c, g, plan, s, cells, foam, out, info);
+  std::printf("%s (fv): %s after %ld steps, %.1f s wall, %.1f s CPU (%d rank%s), %zu cells\n", c.name.c_str(),
+              info.status.c_str(), info.steps, info.wall_seconds, info.cpu_seconds, opt.np, opt.np > 1 ? "s" : "",
+              info.cells);
+  for (const auto& [k, v] : m) std::printf("  %-28s %.6g\n", k.c_str(), v);
+  std::printf("  wrote %s\n", out.c_str());
+  return info.status == "completed" ? 0 : kFoamFailed;
+}
+
+}  // namespace nappe::fv

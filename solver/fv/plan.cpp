@@ -1,0 +1,79 @@
+// The FV sampling plan from the case's probes (plan.hpp).
+#include "fv/plan.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace nappe::fv {
+
+namespace {
+
+Column column_at(const Grid& g, const std::string& name, double x, double y_above) {
+  Column col{name, g.column(x), {}};
+  for (int j = 0; j < g.ny; ++j)
+    if (g.is_fluid(col.i, j) && g.yc(j) > y_above) col.rows.push_back(j);
+  return col;
+}
+
+}  // namespace
+
+const Column* Plan::column(const std::string& name) const {
+  for (const auto& c : columns)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+Plan make_plan(const Case& c, const Grid& g, double t_end) {
+  Plan p;
+  const double big = 1e6;
+  for (const auto& pr : c.probes) {
+    if (pr.type == "weir_rating" && !p.has_weir) {
+      WeirPlan& w = p.weir;
+      w.name = pr.name;
+      w.crest = pr.get("crest", 0);
+      w.section_x = pr.get("section_x", 0);
+      w.plate_x = pr.get("plate_x", 0);
+      w.gauge_x = pr.get("gauge_x", 0);
+      const auto res = pr.get_vec("reservoir", {0.0, 0.0});
+      w.res0 = res.size() > 0 ? res[0] : 0;
+      w.res1 = res.size() > 1 ? res[1] : 0;
+      w.window = pr.get("window", 0.1);
+      w.wall_x = pr.get("wall_x", 0);
+      w.floor = pr.get("floor", 0);
+      w.has_q_reference = pr.params.count("q_reference") > 0;
+      w.q_reference = pr.get("q_reference", 0);
+      p.has_weir = true;
+      // Every cell whose upper half is above the crest: where the crest falls inside a cell
+      // (coarse lattices), that cell is fluid and carries flow.
+      p.columns.push_back(column_at(g, "section", w.section_x, w.crest - 0.5 * g.dx + 1e-9 * g.dx));
+      p.columns.push_back(column_at(g, "gauge", w.gauge_x, -big));
+      p.columns.push_back(column_at(g, "wall", w.wall_x + 1.5 * g.dx, -big));
+      p.zones.push_back({"downstream", w.plate_x, -big, big, big, "volIntegrate", false});
+      p.zones.push_back({"reservoir", w.res0, -big, w.res1, big, "volIntegrate", false});
+    } else if (pr.type == "first_contact" && !p.has_contact) {
+      const auto r = pr.get_vec("region");
+      if (r.size() != 4) continue;
+      const double top = pr.params.count("band_dx") ? r[1] + pr.get("band_dx", 0) * g.dx : r[3];
+      p.has_contact = true;
+      p.contact = {pr.name, pr.get_str("metric", pr.name)};
+      // Closed at both ends in x like the SPH probe; in y the cells whose centre is in the band.
+      p.zones.push_back({"contact", r[0], r[1], r[2] + 1e-9, std::max(top, r[1] + 0.5 * g.dx + 1e-9), "max", true});
+    } else if (pr.type == "jet_profile" && p.profile_times.empty()) {
+      p.profile_times = pr.get_vec("times");
+      p.profile_x0 = pr.get("x_min", 0);
+      p.profile_x1 = pr.get("x_max", 0);
+    } else {
+      p.skipped.push_back(pr.type + " '" + pr.name + "'");
+    }
+  }
+  std::vector<double> t = c.snapshot_times;
+  t.insert(t.end(), p.profile_times.begin(), p.profile_times.end());
+  t.push_back(t_end);
+  std::sort(t.begin(), t.end());
+  for (double x : t)
+    if (x > 0 && x <= t_end * (1 + 1e-12) && (p.field_times.empty() || x - p.field_times.back() > 1e-9))
+      p.field_times.push_back(x);
+  return p;
+}
+
+}  // namespace nappe::fv

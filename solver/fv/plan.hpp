@@ -1,0 +1,59 @@
+#pragma once
+// What the FV run samples, derived from the case's probes so that SPH and FV measure the
+// same things at the same places:
+//   weir_rating  -> probe columns at section_x (cells from the crest up: q = sum alpha u dy),
+//                   at gauge_x (level: the alpha = 0.5 crossing) and 1.5 dx inside the wall
+//                   at wall_x (p against hydrostatic); cell zones downstream of plate_x and
+//                   over the reservoir (their water volume, volIntegrate alpha);
+//   first_contact -> a cell zone over the region's band (max alpha every time step);
+//   jet_profile  -> the times at which whole fields are written (profile and contour).
+// Probe types without an FV counterpart are listed in `skipped`.
+#include <string>
+#include <vector>
+
+#include "fv/grid.hpp"
+#include "io/case.hpp"
+
+namespace nappe::fv {
+
+struct Column {
+  std::string name;
+  int i = 0;               // lattice column
+  std::vector<int> rows;   // fluid rows sampled, bottom up
+};
+
+struct Zone {
+  std::string name;
+  double x0, y0, x1, y1;   // cells whose centre lies in [x0, x1) x [y0, y1)
+  std::string operation;   // OpenFOAM volFieldValue operation on alpha.water
+  bool every_step = false; // sampled every time step (else every sample interval)
+};
+
+struct WeirPlan {
+  std::string name;
+  double crest = 0, section_x = 0, plate_x = 0, gauge_x = 0, res0 = 0, res1 = 0, window = 0.1;
+  double wall_x = 0, floor = 0, q_reference = 0;
+  bool has_q_reference = false;
+};
+
+struct ContactPlan {
+  std::string name, metric;
+};
+
+struct Plan {
+  std::vector<Column> columns;  // probed in this order (their cell centres are the probe points)
+  std::vector<Zone> zones;
+  bool has_weir = false;
+  WeirPlan weir;
+  bool has_contact = false;
+  ContactPlan contact;
+  std::vector<double> profile_times;  // jet_profile times
+  double profile_x0 = 0, profile_x1 = 0;
+  std::vector<double> field_times;    // times at which whole fields are written (sorted, <= t_end)
+  std::vector<std::string> skipped;   // probe types with no FV counterpart
+  const Column* column(const std::string& name) const;
+};
+
+Plan make_plan(const Case& c, const Grid& g, double t_end);
+
+}  // namespace nappe::fv

@@ -1,0 +1,29 @@
+#!/usr/bin/env python3
+"""reports/fv/compare.py on tiny runs: a 0.05 s SPH weir (run here) against the FV pipeline
+test's run folder; every figure is drawn and the text names every quantity. Exit 77 (skip)
+when the FV run folder is missing (OpenFOAM not installed).
+    check_compare.py NAPPE FV_RUN OUT
+"""
+import os
+import subprocess
+import sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "..", "reports", "fv"))
+import compare  # noqa: E402
+
+nappe, fv, out = sys.argv[1:4]
+if not os.path.exists(os.path.join(fv, "summary.json")):
+    print("SKIP: no FV run folder (fv.weir_pipeline skipped?)")
+    sys.exit(77)
+sph = os.path.join(out, "sph")
+subprocess.run([nappe, "run", "weir", "--dx", "0.04", "--t-end", "0.05", "--quiet", "--out", sph], check=True,
+               stdout=subprocess.DEVNULL, env=dict(os.environ, OMP_WAIT_POLICY="passive"))
+res = compare.compare(sph, fv, os.path.join(out, "figures"), times=[0.02, 0.05])
+files = res["free_surface"] + [res[k] for k in ("discharge", "head", "rating", "reservoir_pressure")]
+missing = [f for f in files if not os.path.getsize(f) > 1000]
+assert len(res["free_surface"]) == 2 and not missing, (res, missing)
+for word in ("floor", "h0", "Discharge", "Rehbock", "pressure", "Cost"):
+    assert word in res["text"], (word, res["text"])
+print(res["text"])
+print("check_compare: 1 passed, 0 failed")

@@ -1,0 +1,44 @@
+# The V&V harness (solver/harness, `nappe study`) and the report (reports/).
+#
+# fast;report  report_smoke: runs the coarse set (reports/coarse/*.toml: elliptical drop
+#              R/dx = 5, 10, 20; tank H/dx = 12 to 0.2 s per wall x density; critical CFL per
+#              integrator; one coarse run of each dam break and of the weir), runs one study a
+#              second time (every run must be reused), renders the report and checks that every
+#              section and figure is there and not empty (check_report.py).
+# nightly      one test per study file next to a case (verification/*/study*.toml,
+#              validation/*/study*.toml) into build/studies, sharing one run pool (runs with the
+#              same inputs run once); a study whose case does not exist yet is skipped. The
+#              studies never run at the same time (they take both cores). Then nightly.report
+#              renders build/verification-report.pdf from them. Costs: see each study file;
+#              in all about 70 min of CPU, 35-40 min on the two cores (2 runs at once).
+add_test(NAME report_smoke
+         COMMAND ${CMAKE_COMMAND} -DNAPPE=$<TARGET_FILE:nappe> -DPYTHON=${NAPPE_PYTHON}
+                 -DSOURCE=${CMAKE_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR}
+                 -DOUT_DIR=${CMAKE_BINARY_DIR}/report-smoke -P ${CMAKE_CURRENT_LIST_DIR}/report_smoke.cmake)
+set_tests_properties(report_smoke PROPERTIES LABELS "fast;report" TIMEOUT 900
+                     ENVIRONMENT "OMP_WAIT_POLICY=passive")
+
+file(GLOB NAPPE_STUDY_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/*/study*.toml
+     ${CMAKE_SOURCE_DIR}/validation/*/study*.toml)
+set(_nappe_nightly_studies)
+foreach(f ${NAPPE_STUDY_FILES})
+  get_filename_component(_dir ${f} DIRECTORY)
+  get_filename_component(_case ${_dir} NAME)
+  get_filename_component(_stem ${f} NAME_WE)
+  set(_name nightly.${_case}.${_stem})
+  add_test(NAME ${_name}
+           COMMAND $<TARGET_FILE:nappe> study ${f} --out ${CMAKE_BINARY_DIR}/studies/${_case}_${_stem}
+                   --pool ${CMAKE_BINARY_DIR}/studies/pool --adopt ${CMAKE_BINARY_DIR}/runs-ctest --jobs 2
+                   --skip-missing)
+  # After the case's own ctest entry (nappe_case_test NAME = case folder), whose run folder in
+  # build/runs-ctest is then adopted instead of being run again (--adopt).
+  set_tests_properties(${_name} PROPERTIES LABELS "nightly;study" TIMEOUT 5400 SKIP_RETURN_CODE 77
+                       DEPENDS ${_case} RESOURCE_LOCK nappe_cores ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  list(APPEND _nappe_nightly_studies ${_name})
+endforeach()
+add_test(NAME nightly.report
+         COMMAND ${CMAKE_COMMAND} -DNAPPE=$<TARGET_FILE:nappe> -DPYTHON=${NAPPE_PYTHON}
+                 -DSOURCE=${CMAKE_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR} -DSTUDIES=${CMAKE_BINARY_DIR}/studies
+                 -DOUT=${CMAKE_BINARY_DIR}/verification-report.pdf -P ${CMAKE_SOURCE_DIR}/reports/report.cmake)
+set_tests_properties(nightly.report PROPERTIES LABELS "nightly" TIMEOUT 900 DEPENDS "${_nappe_nightly_studies}"
+                     RESOURCE_LOCK nappe_cores ENVIRONMENT "OMP_WAIT_POLICY=passive")

@@ -1,0 +1,10 @@
+# Reliability tests (bash scripts beside this file), each given the nappe binary and a
+# scratch folder: blow-up diagnosis, checkpoint/restart bit for bit, real signals,
+# determinism across runs and thread counts.
+foreach(_nrel_test blow_up restart sigterm determinism)
+  add_test(NAME reliability.${_nrel_test}
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/${_nrel_test}.sh $<TARGET_FILE:nappe>
+                   ${CMAKE_BINARY_DIR}/runs-ctest/reliability/${_nrel_test})
+  set_tests_properties(reliability.${_nrel_test} PROPERTIES LABELS "fast;reliability" TIMEOUT 300
+                       SKIP_RETURN_CODE 77 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+endforeach()
