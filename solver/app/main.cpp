@@ -1,4 +1,5 @@
 // The `nappe` command line: thin; parses, resolves the case, dispatches.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -17,6 +18,19 @@ namespace fs = std::filesystem;
 using namespace nappe;
 
 namespace {
+
+// CLI11's PositiveNumber names DBL_MAX in its message; this one says what is allowed.
+const CLI::Validator kPositive(
+    [](std::string& s) -> std::string {
+      try {
+        std::size_t used = 0;
+        const double v = std::stod(s, &used);
+        if (used == s.size() && v > 0 && std::isfinite(v)) return "";
+      } catch (const std::exception&) {
+      }
+      return "found '" + s + "', allowed: a number > 0";
+    },
+    "> 0");
 
 std::vector<fs::path> case_roots() {
   std::vector<fs::path> roots;
@@ -61,6 +75,9 @@ std::vector<Bundled> bundled_cases() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Spinning OpenMP threads have made 2-thread runs 10x slower while another process ran;
+  // wait passively unless the user says otherwise (read by libgomp at its first use).
+  setenv("OMP_WAIT_POLICY", "passive", 0);
   CLI::App app{"nappe: a 2D WCSPH solver for free-surface hydraulics with its verification & validation harness"};
   app.set_version_flag("--version", std::string("nappe ") + kVersion + " (" + kGitCommit + ")");
   app.require_subcommand(1);
@@ -73,8 +90,8 @@ int main(int argc, char** argv) {
 
   auto* run = app.add_subcommand("run", "run a case: writes summary.json, probes.csv and VTK snapshots into --out");
   run->add_option("case", case_arg, "case file, case folder or bundled case name")->required();
-  run->add_option("--dx", dx, "particle spacing Delta (m), overrides discretisation.dx")->check(CLI::PositiveNumber);
-  run->add_option("--t-end", t_end, "end time (s), overrides time.t_end")->check(CLI::PositiveNumber);
+  run->add_option("--dx", dx, "particle spacing Delta (m), overrides discretisation.dx")->check(kPositive);
+  run->add_option("--t-end", t_end, "end time (s), overrides time.t_end")->check(kPositive);
   run->add_option("--out", out_dir, "run folder (default runs/<case>)");
   run->add_option("--set", sets, "override a key: --set scheme.wall=dummy (repeatable)");
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
@@ -85,7 +102,7 @@ int main(int argc, char** argv) {
 
   auto* check = app.add_subcommand("check", "validate a case and print the resolved configuration");
   check->add_option("case", case_arg, "case file, case folder or bundled case name")->required();
-  check->add_option("--dx", dx, "particle spacing (m)")->check(CLI::PositiveNumber);
+  check->add_option("--dx", dx, "particle spacing (m)")->check(kPositive);
   check->add_option("--set", sets, "override a key (repeatable)");
 
   auto* list = app.add_subcommand("list", "list the bundled cases, one line each");
@@ -94,7 +111,19 @@ int main(int argc, char** argv) {
   std::vector<CommandEntry> extra;
   for (const auto& factory : command_registry()) extra.push_back(factory(app));
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // One line, like every other bad input: what was wrong and where to read what is allowed.
+    std::fprintf(stderr, "nappe: error: command line: %s (see nappe --help)\n", e.what());
+    return kBadInput;
+  }
 
   try {
     for (const auto& e : extra)

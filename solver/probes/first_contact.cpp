@@ -3,6 +3,10 @@
 // resolved to one time step.
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "io/case_file.hpp"
+
 #include "probes/probe.hpp"
 #include "probes/probes.hpp"
 
@@ -25,13 +29,17 @@ class FirstContact final : public Probe {
       }
   }
   void finish(const ProbeContext&, Metrics& m) override { m[spec_.get_str("metric", name())] = t_; }
+  std::vector<double> save_state() const override { return {t_}; }
+  void load_state(const std::vector<double>& s) override { t_ = s.empty() ? NAN : s[0]; }
 
  private:
   double t_ = NAN;
 };
 
 std::unique_ptr<Probe> make_first_contact(const ProbeSpec& s) {
-  if (s.get_vec("region").size() != 4) throw std::invalid_argument("first_contact: region needs [x0, y0, x1, y1]");
+  if (s.get_vec("region").size() != 4)
+    throw CaseError(fmt::format("probe '{}' (first_contact): key 'region': found {} numbers, expected [x0, y0, x1, y1]",
+                                s.name, s.get_vec("region").size()));
   return std::make_unique<FirstContact>(s);
 }
 

@@ -50,6 +50,19 @@ class JetProfile final : public Probe {
       rows_.push_back({ctx.t, x0 + (b + 0.5) * dx, ys[k] - 0.5 * dx, ys[0] + 0.5 * dx});
     }
   }
+
+ public:
+  std::vector<double> save_state() const override {
+    std::vector<double> s;
+    for (const auto& r : rows_) s.insert(s.end(), r.begin(), r.end());
+    return s;
+  }
+  void load_state(const std::vector<double>& s) override {
+    rows_.clear();
+    for (std::size_t k = 0; k + 3 < s.size(); k += 4) rows_.push_back({s[k], s[k + 1], s[k + 2], s[k + 3]});
+  }
+
+ private:
   std::vector<std::array<double, 4>> rows_;
 };
 

@@ -36,16 +36,23 @@ double free_surface_elevation(const ProbeContext& ctx, double x, double y_min, d
 }
 
 double section_discharge(const ProbeContext& ctx, double x, double y_min) {
-  const double top = free_surface_elevation(ctx, x, y_min, INFINITY);
-  if (!std::isfinite(top) || top <= y_min) return 0.0;
-  const double step = ctx.c.dx / 4;
-  const int n = std::max(1, static_cast<int>(std::ceil((top - y_min) / step)));
-  const double dy = (top - y_min) / n;
   double q = 0;
-  for (int k = 0; k < n; ++k) {
-    double u;
-    if (interpolate_fluid(ctx, x, y_min + (k + 0.5) * dy, ctx.ps.u, u)) q += u * dy;
-  }
+  with_kernel(ctx.sp.kernel, ctx.sp.h, [&](const auto& kern) {
+    const double s = kern.support;
+    constexpr int n = 32;  // midpoint rule for W1 along the line, over the support
+    for (std::size_t j = 0; j < ctx.ps.size(); ++j) {
+      if (ctx.ps.kind[j] != Kind::fluid || ctx.ps.y[j] < y_min) continue;
+      const double dxj = x - ctx.ps.x[j];
+      if (std::abs(dxj) >= s) continue;
+      const double half = std::sqrt(s * s - dxj * dxj), dy = 2 * half / n;
+      double w1 = 0;
+      for (int k = 0; k < n; ++k) {
+        const double yy = -half + (k + 0.5) * dy;
+        w1 += kern.w_r2(dxj * dxj + yy * yy) * dy;
+      }
+      q += ctx.ps.m[j] / ctx.ps.rho[j] * ctx.ps.u[j] * w1;
+    }
+  });
   return q;
 }
 

@@ -13,8 +13,12 @@ double fluid_colour(const ProbeContext& ctx, double x, double y);
 // NaN where there is no fluid on the line.
 double free_surface_elevation(const ProbeContext& ctx, double x, double y_min, double y_max);
 
-// Discharge per unit width through the vertical section at x from y_min up to the free
-// surface: integral of the SPH-interpolated u dy (m^2/s), midpoint rule at dx/4.
+// Discharge per unit width through the vertical section at x, from the fluid above y_min:
+// the integral over the section line of the SPH flux field sum_j V_j u_j W(x - x_j) (m^2/s),
+// i.e. sum_j V_j u_j W1(x - x_j) with W1 the kernel integrated along the line. Not
+// Shepard-normalised: the nappe springs clear of a sharp crest, and a normalised velocity
+// would be extrapolated into the air between crest and nappe. Consistent with the particles'
+// volume flux, so it agrees with the downstream volume rate.
 double section_discharge(const ProbeContext& ctx, double x, double y_min);
 
 // Volume per unit width of the fluid with x0 <= x < x1 (sum of m/rho), m^2.

@@ -18,6 +18,7 @@
 
 #include <fmt/format.h>
 
+#include "io/case_file.hpp"
 #include "probes/measures.hpp"
 #include "probes/probes.hpp"
 
@@ -93,11 +94,26 @@ class WeirRating final : public Probe {
     return n ? std::sqrt(s / n) / scale : NAN;
   }
   struct Sample { double t, q, qv, h0, h0v, qr, vol; };
+  static constexpr std::size_t kFields = 7;
   std::vector<Sample> samples_;
+
+ public:
+  std::vector<double> save_state() const override {
+    std::vector<double> s;
+    for (const auto& x : samples_) s.insert(s.end(), {x.t, x.q, x.qv, x.h0, x.h0v, x.qr, x.vol});
+    return s;
+  }
+  void load_state(const std::vector<double>& s) override {
+    samples_.clear();
+    for (std::size_t k = 0; k + kFields <= s.size(); k += kFields)
+      samples_.push_back({s[k], s[k + 1], s[k + 2], s[k + 3], s[k + 4], s[k + 5], s[k + 6]});
+  }
 };
 
 std::unique_ptr<Probe> make_weir_rating(const ProbeSpec& s) {
-  if (s.get_vec("reservoir").size() != 2) throw std::invalid_argument("weir_rating: reservoir needs [x0, x1]");
+  const auto r = s.get_vec("reservoir");
+  if (r.size() != 2 || !(r[1] > r[0]))
+    throw CaseError(fmt::format("probe '{}' (weir_rating): key 'reservoir': expected [x0, x1] with x1 > x0", s.name));
   return std::make_unique<WeirRating>(s);
 }
 

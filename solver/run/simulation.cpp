@@ -162,8 +162,9 @@ nlohmann::json evaluate_checks(const Case& c, const Metrics& m, bool& all_pass) 
 // settle_time / 10), so that a start that is not quite in equilibrium with the wall
 // treatment (the hybrid wall's repulsion acts on the first fluid row at rest; a
 // Lennard-Jones wall carries no pressure) relaxes to rest. The velocities are then zeroed.
-void settle(const Case& c, const SchemeParams& sp, const TaitEOS& eos, Particles& ps, NeighbourGrid& grid,
-            double cell, double skin, Integrator& integrator, const RateFn& rate_fn) {
+// The stability guard runs here too: returns a diagnosis, empty when the settling succeeded.
+std::string settle(const Case& c, const SchemeParams& sp, const TaitEOS& eos, const Scene& scene, Particles& ps,
+                   NeighbourGrid& grid, double cell, double skin, Integrator& integrator, const RateFn& rate_fn) {
   const double tau = 0.1 * c.settle_time;
   for (double t = 0; t < c.settle_time;) {
     grid.rebuild(ps, cell);
@@ -177,6 +178,12 @@ void settle(const Case& c, const SchemeParams& sp, const TaitEOS& eos, Particles
     double dt = c.effective_cfl() / inv_dt;
     if (vmax > 0) dt = std::min(dt, 0.25 * skin / vmax);
     integrator.step(ps, dt, rate_fn);
+    GuardVerdict v = check_state(ps, c.rho0, c.max_density_deviation);
+    for (std::size_t i = 0; i < ps.size() && v.ok; ++i)
+      if (ps.kind[i] == Kind::fluid && !scene.in_domain(ps.x[i], ps.y[i]))
+        v = GuardVerdict{false, "position outside the domain", ps.id[i], ps.x[i], ps.y[i], ps.x[i]};
+    if (!v.ok) return fmt::format("during the settling phase, at t = {:.6g} s before the start: {}", c.settle_time - t, v.message());
+    if (stop_signal() != 0) return "interrupted during the settling phase (" + stop_reason() + ")";
     const double damp = std::exp(-dt / tau);
     for (std::size_t i = 0; i < ps.size(); ++i) { ps.u[i] *= damp; ps.v[i] *= damp; }
     t += dt;
@@ -184,6 +191,7 @@ void settle(const Case& c, const SchemeParams& sp, const TaitEOS& eos, Particles
   std::fill(ps.u.begin(), ps.u.end(), 0.0);
   std::fill(ps.v.begin(), ps.v.end(), 0.0);
   grid.rebuild(ps, cell);
+  return "";
 }
 
 }  // namespace
@@ -264,6 +272,7 @@ int run_case(const Case& c, const RunOptions& opt) {
     csv.flush();  // a long run can be watched, and a killed one keeps its probes
   };
   std::string status = "completed", diagnosis;
+  double dt_first = 0;
   std::size_t next_event = 0;
   if (opt.resume) {  // go on from the restart file: state, clock, counters, outputs so far
     ps = std::move(resumed.particles);
@@ -273,15 +282,19 @@ int run_case(const Case& c, const RunOptions& opt) {
     pairs = resumed.pairs; evaluations = resumed.evaluations;
     vtk.restore(resumed.snapshots);
     for (std::size_t k = 0; k < probes.size(); ++k) probes[k]->load_state(resumed.probe_states[k]);
-  } else {
-    if (c.settle_time > 0) settle(c, sp, eos, ps, grid, cell, skin, *integrator, rate_fn);
-    sample();
-    vtk.write(ps, 0.0);
   }
-
   // Restart files: every checkpoint_every simulated seconds, at a stop (SIGINT, SIGTERM or the
   // testing hook NAPPE_STOP_AFTER_STEPS), and at the end of a run that writes them.
   const StopSignals stop_signals;
+  if (!opt.resume) {
+    if (c.settle_time > 0) diagnosis = settle(c, sp, eos, scene, ps, grid, cell, skin, *integrator, rate_fn);
+    if (!diagnosis.empty()) {
+      status = "blew_up";
+      next_event = events.size();  // skip the time loop; the summary says why
+    }
+    sample();
+    vtk.write(ps, 0.0);
+  }
   const long stop_after = stop_after_steps();
   const auto next_multiple = [&](double time) {
     return opt.checkpoint_every > 0 ? opt.checkpoint_every * (std::floor(time / opt.checkpoint_every * (1 + 1e-12)) + 1)
@@ -317,6 +330,16 @@ int run_case(const Case& c, const RunOptions& opt) {
     }
     double dt = inv_dt > 0 ? cfl / inv_dt : c.output_interval;
     if (vmax > 0) dt = std::min(dt, 0.25 * skin / vmax);  // particles stay inside the grid's skin
+    if (dt_first == 0) dt_first = dt;
+    if (dt < 1e-3 * dt_first) {  // a run that would crawl on instead of blowing up
+      status = "blew_up";
+      diagnosis = fmt::format("stopped at t = {:.6g} s, step {}: the time step collapsed to {:.3g} s (first step "
+                              "{:.3g} s): the fastest particle moves at {:.4g} m/s",
+                              t, step, dt, dt_first, vmax);
+      update_wall_state(ps, grid, sp, eos, sf);
+      write_vtp((dir / "last_good.vtp").string(), ps, t);
+      break;
+    }
     const double target = events[next_event];
     bool lands = false;
     if (t + dt >= target * (1 - 1e-12)) { dt = target - t; lands = true; }
