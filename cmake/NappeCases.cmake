@@ -13,3 +13,12 @@ function(nappe_case_test)
   set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
                        ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endfunction()
+
+# Includes every <case>/tests.cmake under the calling folder, with NAPPE_CASE_DIR set to it.
+macro(nappe_include_case_tests)
+  file(GLOB _nappe_case_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/tests.cmake)
+  foreach(_f ${_nappe_case_tests})
+    get_filename_component(NAPPE_CASE_DIR ${_f} DIRECTORY)
+    include(${_f})
+  endforeach()
+endmacro()

@@ -51,6 +51,20 @@ struct ExactEval {
   double minus_dw_dr(double r2, double F) const { return -std::sqrt(r2) * F; }
 };
 
+// The density treatment's pair term (paper eq. 6 second term, or delta-SPH), on the density
+// difference less its hydrostatic part rho0 g.(x_j - x_i)/c0^2 when that correction is on.
+template <DensityKind D, class Eval>
+inline double density_diffusion(const Eval& ev, double r2, double F, double ci, double cj, double Vj, double rhoi,
+                                double rhoj, double hydro, double delta_h_c0) {
+  if constexpr (D == DensityKind::none) {
+    return 0.0;
+  } else {
+    const double drho = rhoj - rhoi - hydro;
+    if constexpr (D == DensityKind::rusanov) return rusanov_diffusion(ci, cj, Vj, drho, ev.minus_dw_dr(r2, F));
+    else return delta_sph_diffusion(delta_h_c0, Vj, drho, F);
+  }
+}
+
 // Neighbours of one particle within the support, split into fluid and wall lists, with
 // their separations: the first of the pair loop's two phases. Per-thread, reused.
 struct NeighbourList {
@@ -118,19 +132,17 @@ std::uint64_t pair_loop(Particles& ps, const NeighbourGrid& grid, const K& kern,
       double div = 0.0, diff = 0.0, ax = 0.0, ay = 0.0;
       if (ki != Kind::fluid) {
         // A dynamic wall particle (Crespo et al. 2007): continuity with the fluid in front of it.
+        const TabulatedEval<K> tab_ev{kern};
+        const ExactEval<K> exact_ev{kern};
         for (std::size_t k = 0; k < fl.n; ++k) {
           const std::uint32_t j = fl.j[k];
           const double dx = fl.dx[k], dy = fl.dy[k], r2 = fl.r2[k];
           if (-(dx * nx[i] + dy * ny[i]) <= -gate) continue;
-          const double F = tab ? kern.grad_factor_fast(r2) : kern.grad_factor(r2);
-          const double Vj = V[j];
+          const double F = tab ? tab_ev.F(r2) : exact_ev.F(r2), Vj = V[j];
           div += velocity_divergence_term(Vj, -u[j], -v[j], dx * F, dy * F);
-          if constexpr (D != DensityKind::none) {
-            const double drho = rho[j] - rhoi - hydrostatic_density_difference(k_gx, k_gy, -dx, -dy);
-            if constexpr (D == DensityKind::rusanov)
-              diff += rusanov_diffusion(ci, c[j], Vj, drho, tab ? kern.minus_dw_dr_fast(r2) : -std::sqrt(r2) * F);
-            if constexpr (D == DensityKind::delta_sph) diff += delta_sph_diffusion(delta_h_c0, Vj, drho, F);
-          }
+          const double hydro = hydrostatic_density_difference(k_gx, k_gy, -dx, -dy);
+          diff += tab ? density_diffusion<D>(tab_ev, r2, F, ci, c[j], Vj, rhoi, rho[j], hydro, delta_h_c0)
+                      : density_diffusion<D>(exact_ev, r2, F, ci, c[j], Vj, rhoi, rho[j], hydro, delta_h_c0);
         }
         out.drho[i] = rhoi * div + diff;
         continue;
@@ -148,13 +160,9 @@ std::uint64_t pair_loop(Particles& ps, const NeighbourGrid& grid, const K& kern,
           const double gwx = dx * F, gwy = dy * F;
           const double rhoj = rho[j], Vj = V[j];
           div += velocity_divergence_term(Vj, ui - u[j], vi - v[j], gwx, gwy);
-          if constexpr (D != DensityKind::none) {
-            // x_ji = -dx: the hydrostatic part rho0 g.(x_j - x_i)/c0^2, when corrected
-            const double drho = rhoj - rhoi - hydrostatic_density_difference(k_gx, k_gy, -dx, -dy);
-            if constexpr (D == DensityKind::rusanov)
-              diff += rusanov_diffusion(ci, c[j], Vj, drho, kernel_eval.minus_dw_dr(r2, F));
-            if constexpr (D == DensityKind::delta_sph) diff += delta_sph_diffusion(delta_h_c0, Vj, drho, F);
-          }
+          // x_ji = -dx
+          diff += density_diffusion<D>(kernel_eval, r2, F, ci, c[j], Vj, rhoi, rhoj,
+                                       hydrostatic_density_difference(k_gx, k_gy, -dx, -dy), delta_h_c0);
           const double s = hu_adams_pressure_coefficient(inv_mi, Vi, Vj, pi, p[j], rhoi, rhoj);
           ax += s * gwx;
           ay += s * gwy;
@@ -193,16 +201,15 @@ std::uint64_t pair_loop(Particles& ps, const NeighbourGrid& grid, const K& kern,
         }
         if constexpr (walls_in_sums) {
           ++my_pairs;
-          const double F = tab ? kern.grad_factor_fast(r2) : kern.grad_factor(r2);
+          const TabulatedEval<K> tab_ev{kern};
+          const ExactEval<K> exact_ev{kern};
+          const double F = tab ? tab_ev.F(r2) : exact_ev.F(r2);
           const double gwx = dx * F, gwy = dy * F;
           const double rhoj = rho[j], Vj = V[j];
           div += velocity_divergence_term(Vj, ui - u[j], vi - v[j], gwx, gwy);
-          if constexpr (D != DensityKind::none) {
-            const double drho = rhoj - rhoi - hydrostatic_density_difference(k_gx, k_gy, -dx, -dy);
-            if constexpr (D == DensityKind::rusanov)
-              diff += rusanov_diffusion(ci, c[j], Vj, drho, tab ? kern.minus_dw_dr_fast(r2) : -std::sqrt(r2) * F);
-            if constexpr (D == DensityKind::delta_sph) diff += delta_sph_diffusion(delta_h_c0, Vj, drho, F);
-          }
+          const double hydro = hydrostatic_density_difference(k_gx, k_gy, -dx, -dy);
+          diff += tab ? density_diffusion<D>(tab_ev, r2, F, ci, c[j], Vj, rhoi, rhoj, hydro, delta_h_c0)
+                      : density_diffusion<D>(exact_ev, r2, F, ci, c[j], Vj, rhoi, rhoj, hydro, delta_h_c0);
           double s = hu_adams_pressure_coefficient(inv_mi, Vi, Vj, pi, p[j], rhoi, rhoj);
           if (alpha > 0.0) s += monaghan_viscosity_coefficient(alpha, h, ci, c[j], rhoi, rhoj, m[j], (ui - u[j]) * dx + (vi - v[j]) * dy, r2);
           ax += s * gwx; ay += s * gwy;

@@ -158,6 +158,24 @@ nlohmann::json evaluate_checks(const Case& c, const Metrics& m, bool& all_pass) 
   return out;
 }
 
+// The time step, paper eq. 15: dt = C min_i(h / c_i, h / |u_i|) over the fluid, and no more
+// than 0.25 skin / |u|max, so that particles stay inside the neighbour grid's skin during a
+// step (it binds only above Mach ~0.1). Without fluid: `fallback`. vmax: the largest speed.
+double cfl_time_step(const Particles& ps, const TaitEOS& eos, double h, double cfl, double skin, double fallback,
+                     double& vmax) {
+  double inv_dt = 0;
+  vmax = 0;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != Kind::fluid) continue;
+    const double speed = std::hypot(ps.u[i], ps.v[i]);
+    vmax = std::max(vmax, speed);
+    inv_dt = std::max(inv_dt, std::max(eos.sound_speed(ps.rho[i]), speed) / h);
+  }
+  double dt = inv_dt > 0 ? cfl / inv_dt : fallback;
+  if (vmax > 0) dt = std::min(dt, 0.25 * skin / vmax);
+  return dt;
+}
+
 // Settling phase before t = 0: the same scheme with the velocities damped (time constant
 // settle_time / 10), so that a start that is not quite in equilibrium with the wall
 // treatment (the hybrid wall's repulsion acts on the first fluid row at rest; a
@@ -168,15 +186,8 @@ std::string settle(const Case& c, const SchemeParams& sp, const TaitEOS& eos, co
   const double tau = 0.1 * c.settle_time;
   for (double t = 0; t < c.settle_time;) {
     grid.rebuild(ps, cell);
-    double inv_dt = 0, vmax = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-      if (ps.kind[i] != Kind::fluid) continue;
-      const double speed = std::hypot(ps.u[i], ps.v[i]);
-      vmax = std::max(vmax, speed);
-      inv_dt = std::max(inv_dt, std::max(eos.sound_speed(ps.rho[i]), speed) / sp.h);
-    }
-    double dt = c.effective_cfl() / inv_dt;
-    if (vmax > 0) dt = std::min(dt, 0.25 * skin / vmax);
+    double vmax = 0;
+    const double dt = cfl_time_step(ps, eos, sp.h, c.effective_cfl(), skin, c.output_interval, vmax);
     integrator.step(ps, dt, rate_fn);
     GuardVerdict v = check_state(ps, c.rho0, c.max_density_deviation);
     for (std::size_t i = 0; i < ps.size() && v.ok; ++i)
@@ -321,15 +332,8 @@ int run_case(const Case& c, const RunOptions& opt) {
   while (next_event < events.size()) {
     // Re-sort by cell every step: neighbours stay near in memory, and the skin covers the step.
     grid.rebuild(ps, cell);
-    double inv_dt = 0, vmax = 0;
-    for (std::size_t i = 0; i < ps.size(); ++i) {
-      if (ps.kind[i] != Kind::fluid) continue;
-      const double speed = std::hypot(ps.u[i], ps.v[i]);
-      vmax = std::max(vmax, speed);
-      inv_dt = std::max(inv_dt, std::max(eos.sound_speed(ps.rho[i]), speed) / sp.h);  // eq. 15
-    }
-    double dt = inv_dt > 0 ? cfl / inv_dt : c.output_interval;
-    if (vmax > 0) dt = std::min(dt, 0.25 * skin / vmax);  // particles stay inside the grid's skin
+    double vmax = 0;
+    double dt = cfl_time_step(ps, eos, sp.h, cfl, skin, c.output_interval, vmax);
     if (dt_first == 0) dt_first = dt;
     if (dt < 1e-3 * dt_first) {  // a run that would crawl on instead of blowing up
       status = "blew_up";
