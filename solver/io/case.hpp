@@ -56,6 +56,7 @@ struct CheckSpec {
   std::vector<std::string> only_wall;  // empty: any wall treatment
   double max_dx = 0;                   // > 0: applies only when dx <= max_dx
   double min_dx = 0;                   // > 0: applies only when dx >= min_dx
+  bool gate = true;                    // false: evaluated and reported, but a miss does not fail the run
 };
 
 struct Case {

@@ -304,6 +304,8 @@ void read_checks(Reader& r, const toml::table& root, Case& c) {
     take("rel_tolerance", ck.rel_tolerance, dummy, "|metric/reference - 1| <= rel_tolerance");
     r.number(t, prefix, "max_dx", ck.max_dx, "m", 0, kInf, false, "the check applies only when dx <= max_dx (0: always)");
     r.number(t, prefix, "min_dx", ck.min_dx, "m", 0, kInf, false, "the check applies only when dx >= min_dx (0: always)");
+    r.boolean(t, prefix, "gate", ck.gate,
+              "false: a known miss, evaluated and reported (pass = false in summary.json) but not failing --strict");
     if (const toml::node* n = r.find(t, prefix, "only_wall")) {
       auto arr = n->as_array();
       if (!arr) r.fail(prefix + "only_wall", n, "expected an array of wall treatment names");

@@ -75,6 +75,7 @@ std::string resolved_toml(const Case& c) {
     if (!ck.label.empty()) ct.insert("label", ck.label);
     if (ck.max_dx > 0) ct.insert("max_dx", ck.max_dx);
     if (ck.min_dx > 0) ct.insert("min_dx", ck.min_dx);
+    if (!ck.gate) ct.insert("gate", false);
     if (!ck.only_wall.empty()) {
       toml::array a;
       for (const auto& w : ck.only_wall) a.push_back(w);

@@ -152,7 +152,8 @@ nlohmann::json evaluate_checks(const Case& c, const Metrics& m, bool& all_pass) 
     if (ck.has_min) j["min"] = ck.min;
     if (ck.has_max) j["max"] = ck.max;
     j["pass"] = pass;
-    all_pass = all_pass && pass;
+    j["gated"] = ck.gate;
+    if (ck.gate) all_pass = all_pass && pass;
     out.push_back(j);
   }
   return out;
@@ -477,7 +478,8 @@ int run_case(const Case& c, const RunOptions& opt) {
   if (!diagnosis.empty()) std::printf("  diagnosis: %s\n", diagnosis.c_str());
   for (const auto& [k, v] : metrics) std::printf("  %-28s %.6g\n", k.c_str(), v);
   for (const auto& ck : checks)
-    std::printf("  check %-22s %s  value %s  %s\n", ck["name"].get<std::string>().c_str(), ck["pass"].get<bool>() ? "PASS" : "FAIL",
+    std::printf("  check %-22s %s  value %s  %s\n", ck["name"].get<std::string>().c_str(),
+                ck["pass"].get<bool>() ? "PASS" : (ck.value("gated", true) ? "FAIL" : "MISS (known, not gated)"),
                 ck["value"].dump().c_str(), ck["tolerance"].is_string() ? ck["tolerance"].get<std::string>().c_str() : ck["tolerance"].dump().c_str());
   std::printf("  wrote %s\n", dir.string().c_str());
   if (status == "blew_up") return kBlewUp;
