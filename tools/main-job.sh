@@ -3,9 +3,7 @@
 # (the sharp-crested weir at dx = 1 cm to t = 1 s) and draws its figures.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tools/setup.sh
+tools/build.sh
 export OMP_WAIT_POLICY=passive
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc)"
 build/solver/nappe run weir --out runs/weir "$@"
 /usr/bin/python3 reports/weir_figures.py runs/weir

@@ -4,10 +4,8 @@
 # AddressSanitizer + UndefinedBehaviorSanitizer. Exit code non-zero on any failure.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tools/setup.sh
+tools/build.sh
 export OMP_WAIT_POLICY=passive
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc)"
 ctest --test-dir build -L fast --output-on-failure -j"$(nproc)"
 if [ -x tests/reliability/asan.sh ]; then
   tests/reliability/asan.sh
