@@ -11,6 +11,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstdint>
 
 #include "particles/neighbour_grid.hpp"
@@ -61,7 +62,10 @@ Tank make_tank(int nx, int ny) {
     for (double x = x_left - layer * dx; x <= x_right + layer * dx + 1e-9; x += dx)
       wall(x, y_bottom - layer * dx, layer, 0.0, 1.0);
   }
-  T.cell = 3.0 * T.sp.h + 0.2 * T.sp.h;  // support + skin, as run_case
+  // support + skin, as run_case (skin: the case key discretisation.neighbour_skin, default 0.5 h;
+  // NAPPE_BENCH_SKIN overrides it, to measure its cost)
+  const char* skin = std::getenv("NAPPE_BENCH_SKIN");
+  T.cell = 3.0 * T.sp.h + (skin ? std::atof(skin) : 0.5) * T.sp.h;
   return T;
 }
 

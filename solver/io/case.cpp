@@ -8,15 +8,17 @@ namespace nappe {
 
 double Case::h() const { return dx * (h_over_dx > 0 ? h_over_dx : kernel_default_h_over_dx(kernel)); }
 
-// Default CFL numbers, set from the measured stability limits (see README "Time step").
+// Default CFL numbers: about 0.75 of the critical CFL measured by bisection on the tank
+// (verification/hydrostatic_tank/study_cfl.toml: rk4 1.36, predictor_corrector 1.07,
+// symplectic 0.97), rounded down to 0.05 (see README "Time step").
 double Case::effective_cfl() const {
   if (cfl > 0) return cfl;
   switch (integrator) {
-    case IntegratorKind::predictor_corrector: return 0.2;
-    case IntegratorKind::symplectic: return 0.2;
+    case IntegratorKind::predictor_corrector: return 0.8;
+    case IntegratorKind::symplectic: return 0.7;
     case IntegratorKind::rk4: break;
   }
-  return 0.4;
+  return 1.0;
 }
 
 double Case::effective_alpha() const {

@@ -374,6 +374,8 @@ Case read(const toml::table& root, const std::string& file, std::vector<KeyDoc>*
            "smoothing length h / Delta; 0: the kernel's default (modified_gaussian 1, others 1.5)");
   r.boolean(di, "discretisation.", "kernel_table", c.kernel_table,
             "evaluate the kernel from a table in q^2 in the pair loop (relative error < 1e-6); false: exact");
+  r.number(di, "discretisation.", "neighbour_skin", c.neighbour_skin, "h", 0.05, 2, false,
+           "neighbour lists reach support + skin; a particle moves at most skin/4 per step (a bound on the step beside the CFL's)");
   std::vector<double> origin{c.lattice_origin[0], c.lattice_origin[1]};
   r.number_list(di, "discretisation.", "lattice_origin", origin, 2, "m", "[x, y]",
                 "a point of the particle lattice (fluid and dummy layers lie on it)");
@@ -393,7 +395,7 @@ Case read(const toml::table& root, const std::string& file, std::vector<KeyDoc>*
   r.choice(sc, "scheme.", "density", c.density, kDensityNames, "density treatment");
   r.choice(sc, "scheme.", "integrator", c.integrator, kIntegratorNames, "time integrator");
   r.number(sc, "scheme.", "cfl", c.cfl, "-", 0, 10, false,
-           "CFL number C_n of eq. 15; 0: the integrator's default (rk4 0.4, others 0.2)");
+           "CFL number C_n of eq. 15; 0: the integrator's default (rk4 1.0, predictor_corrector 0.8, symplectic 0.7)");
   r.number(sc, "scheme.", "delta", c.delta, "-", 0, 1, false, "delta-SPH coefficient (density = delta_sph)");
   r.boolean(sc, "scheme.", "diffusion_hydrostatic_correction", c.diffusion_hydrostatic_correction,
             "density diffusion acts on rho_j - rho_i minus its hydrostatic part (Fourtakas et al. 2019); "

@@ -28,6 +28,7 @@ std::string resolved_toml(const Case& c) {
                                   {"c0", c.effective_c0()}, {"c0_factor", c.c0_factor}, {"u_max", c.effective_u_max()}});
   t.insert("discretisation", toml::table{{"dx", c.dx}, {"kernel", std::string(name_of(c.kernel))},
                                          {"h_over_dx", c.h() / c.dx}, {"kernel_table", c.kernel_table},
+                                         {"neighbour_skin", c.neighbour_skin},
                                          {"lattice_origin", toml::array{c.lattice_origin[0], c.lattice_origin[1]}}});
   t.insert("scheme", toml::table{{"wall", std::string(name_of(c.wall))}, {"density", std::string(name_of(c.density))},
                                  {"integrator", std::string(name_of(c.integrator))}, {"cfl", c.effective_cfl()},

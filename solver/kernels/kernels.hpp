@@ -68,29 +68,36 @@ struct CubicSpline {
   }
 };
 
-// The shape tabulated on q^2 (it does not depend on h), for the pair loop: f(q), f'(q)/q and
-// q f'(q)/q, linearly interpolated on 8192 intervals of q^2 in [0, k^2]. No exp, pow or sqrt
-// per pair; relative error below 1e-6 (tests/unit measures it; the report shows the effect).
+// The shape tabulated on q^2 (it does not depend on h), for the pair loop: f(q) and f'(q)/q,
+// linearly interpolated on 8192 intervals of q^2 in [0, k^2] (-dW/dr = -r F takes one sqrt:
+// a table of q f'(q)/q, linear in q^2, was 2 % off near q = 0, where it goes as sqrt(q^2)). No exp, pow or sqrt
+// per pair. Error (tests/unit/test_kernels.cpp measures it): below 1e-6 of the peak for the
+// modified Gaussian (smooth in q^2); Wendland C2 and the cubic spline go as q near 0, where a
+// table linear in q^2 is off by up to 0.8 % / 0.4 % of F(0) (5e-4 / 1.6e-4 of the peak of dW/dr). The tables end
+// with zeros at q = k and beyond, and the argument is clamped there: a lookup past the
+// support gives exactly 0. The shapes that do not reach 0 at k (the truncated Gaussian's
+// gradient, -2 exp(-9) against -2 at 0) go to 0 over the last interval, q^2 in
+// [k^2 (1 - 1/8192), k^2].
 template <class Shape>
 struct ShapeTable {
   static constexpr int N = 8192;
   double inv_dq2;
-  std::vector<double> f, g, qg;
-  ShapeTable() : inv_dq2(N / (Shape::k * Shape::k)), f(N + 2, 0.0), g(N + 2, 0.0), qg(N + 2, 0.0) {
-    for (int i = 0; i <= N; ++i) {
+  std::vector<double> f, g;
+  ShapeTable() : inv_dq2(N / (Shape::k * Shape::k)), f(N + 2, 0.0), g(N + 2, 0.0) {
+    for (int i = 0; i < N; ++i) {
       const double q2 = i / inv_dq2;
       f[i] = Shape::f(std::sqrt(q2));
-      g[i] = Shape::g_of_q2(std::min(q2, Shape::k * Shape::k * (1 - 1e-15)));
-      qg[i] = std::sqrt(q2) * g[i];
+      g[i] = Shape::g_of_q2(q2);
     }
   }
   static const ShapeTable& get() {
     static const ShapeTable table;
     return table;
   }
-  static double lerp(const std::vector<double>& t, double x) {
-    const int i = static_cast<int>(x);
-    const double s = x - i;
+  static double lerp(const double* t, double x) {
+    const double xc = x < N ? x : double(N);  // clamp before the conversion: no int overflow
+    const int i = static_cast<int>(xc);
+    const double s = xc - i;
     return t[i] + s * (t[i + 1] - t[i]);
   }
 };
@@ -111,16 +118,14 @@ struct Kernel {
   // dW/dr
   double dw_dr(double r) const { return r * grad_factor(r * r); }
 
-  // Tabulated forms for the pair loop (r^2 < support^2 required):
-  //   w_fast = W, grad_factor_fast = F with grad_i W = x_ij F, minus_dw_dr_fast = -dW/dr = -r F.
-  double w_fast(double r2) const { return w_scale * ShapeTable<Shape>::lerp(table->f, r2 * inv_h2 * table->inv_dq2); }
-  double grad_factor_fast(double r2) const {
-    return grad_scale * ShapeTable<Shape>::lerp(table->g, r2 * inv_h2 * table->inv_dq2);
-  }
-  double minus_dw_dr_fast(double r2) const {
-    return -grad_scale * h * ShapeTable<Shape>::lerp(table->qg, r2 * inv_h2 * table->inv_dq2);
-  }
+  // Tabulated forms for the pair loop (any r^2 >= 0; exactly 0 outside the support):
+  //   w_fast = W, grad_factor_fast = F with grad_i W = x_ij F.
+  double w_fast(double r2) const { return w_scale * ShapeTable<Shape>::lerp(tf, r2 * table_scale); }
+  double grad_factor_fast(double r2) const { return grad_scale * ShapeTable<Shape>::lerp(tg, r2 * table_scale); }
   const ShapeTable<Shape>* table = &ShapeTable<Shape>::get();
+  const double* tf = table->f.data();
+  const double* tg = table->g.data();
+  double table_scale = inv_h2 * table->inv_dq2;
 };
 
 // Calls fn(Kernel<Shape>{h}) for the kernel named by kind: the one place a kernel is chosen.

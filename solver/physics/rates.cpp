@@ -1,5 +1,6 @@
 #include "physics/rates.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "physics/artificial_viscosity.hpp"
@@ -37,17 +38,19 @@ void stage_fields(Particles& ps, const NeighbourGrid& grid, const K& kern, const
   }
 }
 
-// The kernel as the pair loop evaluates it: tabulated (default) or exact.
+// The kernel as the pair loop evaluates it: tabulated (default) or exact. The neighbour lists
+// reach past the support (their skin): outside it both give exactly 0 (the tables end in
+// zeros; the exact form selects), so a listed pair beyond the support adds nothing.
 template <class K>
 struct TabulatedEval {
   const K& k;
   double F(double r2) const { return k.grad_factor_fast(r2); }
-  double minus_dw_dr(double r2, double) const { return k.minus_dw_dr_fast(r2); }
+  double minus_dw_dr(double r2, double F) const { return -std::sqrt(r2) * F; }
 };
 template <class K>
 struct ExactEval {
   const K& k;
-  double F(double r2) const { return k.grad_factor(r2); }
+  double F(double r2) const { return r2 < k.support2 ? k.grad_factor(r2) : 0.0; }
   double minus_dw_dr(double r2, double F) const { return -std::sqrt(r2) * F; }
 };
 
@@ -65,23 +68,10 @@ inline double density_diffusion(const Eval& ev, double r2, double F, double ci, 
   }
 }
 
-// Neighbours of one particle within the support, split into fluid and wall lists, with
-// their separations: the first of the pair loop's two phases. Per-thread, reused.
-struct NeighbourList {
-  std::vector<std::uint32_t> j;
-  std::vector<double> dx, dy, r2;
-  std::size_t n = 0;
-  void reserve(std::size_t m) {
-    if (j.size() < m) { j.resize(m); dx.resize(m); dy.resize(m); r2.resize(m); }
-    n = 0;
-  }
-  void push(std::uint32_t jj, double a, double b, double c) { j[n] = jj; dx[n] = a; dy[n] = b; r2[n] = c; ++n; }
-};
-
 // The pair loop, a gather: each particle sums over its own neighbours, so each pair is seen
-// from both sides and OpenMP needs no locks (DualSPHysics style). Phase 1 collects the
-// neighbours within the support; phase 2 runs the physics terms over the fluid neighbours in
-// a loop the compiler vectorises, then over the (few) wall neighbours.
+// from both sides and OpenMP needs no locks (DualSPHysics style). It walks the grid's
+// neighbour lists (built once per step): the physics terms over the fluid neighbours in a loop
+// the compiler vectorises, then over the (few) wall neighbours.
 template <class K, WallKind W, DensityKind D>
 std::uint64_t pair_loop(Particles& ps, const NeighbourGrid& grid, const K& kern, const SchemeParams& sp,
                         const StageFields& sf, Rates& out) {
@@ -106,7 +96,6 @@ std::uint64_t pair_loop(Particles& ps, const NeighbourGrid& grid, const K& kern,
 
 #pragma omp parallel reduction(+ : pairs)
   {
-    NeighbourList fl, wl;
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const Kind ki = kind[i];
@@ -115,29 +104,17 @@ std::uint64_t pair_loop(Particles& ps, const NeighbourGrid& grid, const K& kern,
       const double xi = x[i], yi = y[i], ui = u[i], vi = v[i], rhoi = rho[i], pi = p[i];
       const double Vi = V[i], ci = c[i], inv_mi = 1.0 / m[i];
 
-      // Phase 1: neighbours within the support.
-      const auto rows = grid.stencil(xi, yi);
-      std::size_t cand = 0;
-      for (int k = 0; k < 3; ++k) cand += rows.end[k] - rows.begin[k];
-      fl.reserve(cand + 1);
-      wl.reserve(cand + 1);
-      for (int k = 0; k < 3; ++k)
-        for (std::uint32_t j = rows.begin[k]; j < rows.end[k]; ++j) {
-          const double dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
-          if (r2 >= support2 || j == i) continue;
-          if (kind[j] == Kind::fluid) fl.push(j, dx, dy, r2);
-          else wl.push(j, dx, dy, r2);
-        }
-
+      const NeighbourGrid::Span fl = grid.fluid_neighbours(i), wl = grid.wall_neighbours(i);
+      const std::uint32_t* fj = fl.first;
       double div = 0.0, diff = 0.0, ax = 0.0, ay = 0.0;
       if (ki != Kind::fluid) {
         // A dynamic wall particle (Crespo et al. 2007): continuity with the fluid in front of it.
         const TabulatedEval<K> tab_ev{kern};
         const ExactEval<K> exact_ev{kern};
         for (std::size_t k = 0; k < fl.n; ++k) {
-          const std::uint32_t j = fl.j[k];
-          const double dx = fl.dx[k], dy = fl.dy[k], r2 = fl.r2[k];
-          if (-(dx * nx[i] + dy * ny[i]) <= -gate) continue;
+          const std::uint32_t j = fj[k];
+          const double dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
+          if (r2 >= support2 || -(dx * nx[i] + dy * ny[i]) <= -gate) continue;
           const double F = tab ? tab_ev.F(r2) : exact_ev.F(r2), Vj = V[j];
           div += velocity_divergence_term(Vj, -u[j], -v[j], dx * F, dy * F);
           const double hydro = hydrostatic_density_difference(k_gx, k_gy, -dx, -dy);
@@ -149,13 +126,18 @@ std::uint64_t pair_loop(Particles& ps, const NeighbourGrid& grid, const K& kern,
       }
 
       // Phase 2a: fluid neighbours; continuity (eq. 6), density diffusion, Hu-Adams (eq. 8).
-      const std::uint32_t* fj = fl.j.data();
-      const double* fdx = fl.dx.data(); const double* fdy = fl.dy.data(); const double* fr2 = fl.r2.data();
-      const auto fluid_pass = [&](const auto& kernel_eval) {
-#pragma omp simd reduction(+ : div, diff, ax, ay)
+      // A scalar loop on purpose: with `omp simd` GCC 12 vectorises it (AVX-512 gathers, the
+      // tables end in zeros so no select is needed) but on this AMD EPYC it ran 1.57x slower
+      // than scalar (bench: 40.9 vs 26.1 ms per evaluation at 1e5 particles): twelve gathers
+      // per eight pairs cost more than the arithmetic they feed. The lambda takes copies of the
+      // shared pointers (references are reloaded in the loop).
+      const auto fluid_pass = [=](const auto& kernel_eval) {
+        double div = 0.0, diff = 0.0, ax = 0.0, ay = 0.0, in_support = 0.0;
         for (std::size_t k = 0; k < fl.n; ++k) {
           const std::uint32_t j = fj[k];
-          const double dx = fdx[k], dy = fdy[k], r2 = fr2[k];
+          const double dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
+          if (r2 >= support2) continue;  // the list's skin: ~25 % of its entries
+          in_support += 1.0;
           const double F = kernel_eval.F(r2);
           const double gwx = dx * F, gwy = dy * F;
           const double rhoj = rho[j], Vj = V[j];
@@ -167,26 +149,30 @@ std::uint64_t pair_loop(Particles& ps, const NeighbourGrid& grid, const K& kern,
           ax += s * gwx;
           ay += s * gwy;
         }
+        return std::array<double, 5>{div, diff, ax, ay, in_support};
       };
-      if (tab) fluid_pass(TabulatedEval<K>{kern});
-      else fluid_pass(ExactEval<K>{kern});
+      const std::array<double, 5> sums = tab ? fluid_pass(TabulatedEval<K>{kern}) : fluid_pass(ExactEval<K>{kern});
+      div = sums[0]; diff = sums[1]; ax = sums[2]; ay = sums[3];
+      const double in_support = sums[4];
       if (alpha > 0.0)  // Monaghan viscosity, a separate pass: most schemes here run without it
         for (std::size_t k = 0; k < fl.n; ++k) {
           const std::uint32_t j = fj[k];
-          const double dx = fdx[k], dy = fdy[k], r2 = fr2[k];
+          const double dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
+          if (r2 >= support2) continue;
           const double F = tab ? kern.grad_factor_fast(r2) : kern.grad_factor(r2);
           const double s = monaghan_viscosity_coefficient(alpha, h, ci, c[j], rhoi, rho[j], m[j],
                                                           (ui - u[j]) * dx + (vi - v[j]) * dy, r2);
           ax += s * dx * F;
           ay += s * dy * F;
         }
-      std::uint64_t my_pairs = fl.n;
+      std::uint64_t my_pairs = static_cast<std::uint64_t>(in_support);
 
       // Phase 2b: wall neighbours seen from the front: the wall treatment's force, and the
       // SPH sums with the wall's pressure and density (all walls but Lennard-Jones).
       for (std::size_t k = 0; k < wl.n; ++k) {
-        const std::uint32_t j = wl.j[k];
-        const double dx = wl.dx[k], dy = wl.dy[k], r2 = wl.r2[k];
+        const std::uint32_t j = wl.first[k];
+        const double dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
+        if (r2 >= support2) continue;
         if (dx * nx[j] + dy * ny[j] <= -gate) continue;  // the far side of a plate
         if constexpr (W == WallKind::lennard_jones) {
           const double s = lj.factor(r2);

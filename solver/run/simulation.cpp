@@ -230,7 +230,7 @@ int run_case(const Case& c, const RunOptions& opt) {
   const double mass0 = globals(ps, c.rho0, c.gravity).mass;
 
   NeighbourGrid grid;
-  const double skin = 0.2 * sp.h;
+  const double skin = c.neighbour_skin * sp.h;
   const double cell = scene.support + skin;
   grid.rebuild(ps, cell);
 
@@ -365,15 +365,17 @@ int run_case(const Case& c, const RunOptions& opt) {
     dt_max = std::max(dt_max, dt);
     // Particles that left the domain are lost: counted, then removed.
     std::vector<std::uint8_t> keep(ps.size(), 1);
-    long gone = 0;
+    long gone = 0, newly_penetrated = 0;
+#pragma omp parallel for schedule(static) reduction(+ : gone, newly_penetrated)
     for (std::size_t i = 0; i < ps.size(); ++i) {
       if (ps.kind[i] != Kind::fluid) continue;
       if (!scene.in_domain(ps.x[i], ps.y[i])) { keep[i] = 0; ++gone; continue; }
       if (!ps.penetrated[i] && scene.inside_solid(ps.x[i], ps.y[i])) {
         ps.penetrated[i] = 1;
-        ++penetrated_total;
+        ++newly_penetrated;
       }
     }
+    penetrated_total += newly_penetrated;
     if (gone) { ps.compact(keep); lost += gone; grid.rebuild(ps, cell); }
     {
       const ProbeContext ctx = context();

@@ -26,16 +26,15 @@ void adami_wall_pressure(Particles& ps, const NeighbourGrid& grid, const K& kern
     if (kind[s] == Kind::fluid) continue;
     const double xs = x[s], ys = y[s], nxs = ps.nx[s], nys = ps.ny[s];
     double num = 0.0, den = 0.0;
-    const auto rows = grid.stencil(xs, ys);
-    for (int k = 0; k < 3; ++k)
-      for (std::uint32_t a = rows.begin[k]; a < rows.end[k]; ++a) {
-        if (kind[a] != Kind::fluid) continue;
-        const double dx = x[a] - xs, dy = y[a] - ys, r2 = dx * dx + dy * dy;
-        if (r2 >= kern.support2) continue;
-        if (dx * nxs + dy * nys <= -sp.wall_gate) continue;  // fluid behind this surface
-        const double wv = (sp.kernel_table ? kern.w_fast(r2) : kern.w_r2(r2)) * V[a];
-        num += (p[a] + rho[a] * (sp.gx * (-dx) + sp.gy * (-dy))) * wv;
-        den += wv;
+    const NeighbourGrid::Span fluid = grid.fluid_neighbours(s);
+    for (std::size_t k = 0; k < fluid.n; ++k) {
+      const std::uint32_t a = fluid.first[k];
+      const double dx = x[a] - xs, dy = y[a] - ys, r2 = dx * dx + dy * dy;
+      if (r2 >= kern.support2) continue;
+      if (dx * nxs + dy * nys <= -sp.wall_gate) continue;  // fluid behind this surface
+      const double wv = (sp.kernel_table ? kern.w_fast(r2) : kern.w_r2(r2)) * V[a];
+      num += (p[a] + rho[a] * (sp.gx * (-dx) + sp.gy * (-dy))) * wv;
+      den += wv;
       }
     const double ps_ = den > 0.0 ? std::max(num / den, p_floor) : 0.0;
     ps.p[s] = ps_;

@@ -5,7 +5,11 @@
 //   * W >= 0 inside the support and W = 0 (with a zero gradient) beyond k h;
 //   * lattice sums at the kernel's default h on a square lattice of spacing D:
 //     sum_j D^2 W_ij ~ 1 and sum_j D^2 (x_j - x_i) (x) grad_i W_ij ~ I;
-//   * grad_factor and dw_dr agree with a central finite difference of w.
+//   * grad_factor and dw_dr agree with a central finite difference of w;
+//   * the tabulated forms (w_fast, grad_factor_fast and -r grad_factor_fast: the pair loop's) agree
+//     with the exact ones to 1e-6 of the peak below the last table interval (the Gaussian;
+//     Wendland C2 and the cubic spline, not smooth in q^2 at 0, to 1e-2 in F), and are exactly 0
+//     beyond the support (the neighbour lists reach past it).
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_integration.h>
 #include <gtest/gtest.h>
@@ -18,6 +22,7 @@
 #include <iostream>
 #include <numbers>
 #include <string>
+#include <type_traits>
 
 #include "kernels/kernels.hpp"
 #include "scheme.hpp"
@@ -113,6 +118,41 @@ TYPED_TEST(KernelTest, NonNegativeInsideZeroOutside) {
   }
   // W(0) = sigma / h^2 f(0): the peak is where the normalisation says.
   EXPECT_NEAR(k.w(0.0), TypeParam::sigma() * TypeParam::f(0.0) / (kH * kH), 1e-12 * k.w(0.0));
+}
+
+TYPED_TEST(KernelTest, TabulatedFormsMatchTheExactOnesAndVanishOutside) {
+  const Kernel<TypeParam> k(kH);
+  const double w0 = std::abs(k.w(0.0)), g0 = std::abs(k.grad_factor(1e-6 * k.support2));
+  double g_peak = 0.0;  // the largest |dW/dr| (the gradient of W at 0 is 0)
+  for (int n = 1; n < 4000; ++n) g_peak = std::max(g_peak, std::abs(k.dw_dr(k.support * n / 4000.0)));
+  const double last = k.support2 * (1.0 - 1.0 / ShapeTable<TypeParam>::N);  // start of the last interval
+  double ew = 0, eg = 0, ed = 0;
+  for (int n = 0; n < 20000; ++n) {
+    const double r2 = last * n / 20000.0;
+    ew = std::max(ew, std::abs(k.w_fast(r2) - k.w_r2(r2)) / w0);
+    eg = std::max(eg, std::abs(k.grad_factor_fast(r2) - k.grad_factor(r2)) / g0);
+    ed = std::max(ed, std::abs(-std::sqrt(r2) * k.grad_factor_fast(r2) - (-k.dw_dr(std::sqrt(r2)))) / g_peak);
+  }
+  // The tables are linear in q^2: the Gaussian is smooth in q^2 and meets 1e-6; Wendland C2 and
+  // the cubic spline go as q (= sqrt(q^2)) near 0, where F is off by up to 0.8 % (Wendland)
+  // and 0.4 % (cubic) of its value at 0 and -dW/dr by up to 5e-4 / 1.6e-4 of its peak (measured).
+  const bool smooth_in_q2 = std::is_same_v<TypeParam, ModifiedGaussian>;
+  std::cout << TypeParam::name << ": table error |W| " << sci(ew) << " of W(0), |F| " << sci(eg)
+            << " of F(0), |dW/dr| " << sci(ed) << " of its peak\n";
+  EXPECT_LT(ew, smooth_in_q2 ? 1e-6 : 5e-6) << "w_fast";
+  EXPECT_LT(eg, smooth_in_q2 ? 1e-6 : 1e-2) << "grad_factor_fast";
+  EXPECT_LT(ed, smooth_in_q2 ? 1e-6 : 1e-3) << "-dW/dr as the pair loop forms it, -r grad_factor_fast";
+  // In the last interval the tables fall to 0 at the support: never beyond the exact magnitude
+  // there, plus the interpolation error.
+  for (int n = 0; n <= 100; ++n) {
+    const double r2 = last + (k.support2 - last) * n / 100.0;
+    EXPECT_LE(std::abs(k.grad_factor_fast(r2)), std::abs(k.grad_factor(last)) * (1 + 1e-9)) << n;
+  }
+  for (double f : {1.0 + 1e-12, 1.1, 1.5, 4.0, 1e3}) {
+    const double r2 = f * f * k.support2;
+    EXPECT_EQ(k.w_fast(r2), 0.0) << f;
+    EXPECT_EQ(k.grad_factor_fast(r2), 0.0) << f;
+  }
 }
 
 TYPED_TEST(KernelTest, GradientMatchesFiniteDifference) {

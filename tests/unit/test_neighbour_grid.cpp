@@ -2,7 +2,10 @@
 // support found through the 3x3 stencil equal brute force, on uniform and clustered random sets,
 // particles exactly on cell edges, the empty set and a single particle; between rebuilds,
 // particles that moved less than skin/2 are still found; rebuild() permutes every field of the
-// store consistently (checked through the stable ids).
+// store consistently (checked through the stable ids). The neighbour lists that rebuild() makes
+// (radius = cell size) equal brute force on mixed fluid/wall sets, split fluid then walls, walls
+// listing fluid only, in ascending order; after moves below skin/2 they still hold every pair
+// within the support.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -147,6 +150,70 @@ TEST(NeighbourGrid, PairsStillFoundAfterMovesSmallerThanHalfTheSkin) {
   EXPECT_TRUE(via_grid(ps, g, kSupport) == brute_force(ps, kSupport));
 }
 
+// A random set of fluid and wall particles (a third walls, some of them interface particles).
+Particles mixed_set(std::size_t n, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  const double side = 0.02 * std::sqrt(double(n));
+  std::uniform_real_distribution<double> U(-0.5 * side, 0.5 * side);
+  Particles ps;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Kind k = i % 3 == 0 ? (i % 2 ? Kind::wall_interface : Kind::wall_dummy) : Kind::fluid;
+    ps.add(k, U(rng), U(rng), 0, 0, 1000, 0.1);
+  }
+  return ps;
+}
+
+// Checks the lists of every particle against brute force within `radius` (fluid and wall parts).
+void expect_lists_hold(const Particles& ps, const NeighbourGrid& g, double radius, bool exact) {
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    std::vector<std::uint32_t> want_fluid, want_wall;
+    for (std::size_t j = 0; j < ps.size(); ++j) {
+      const double dx = ps.x[i] - ps.x[j], dy = ps.y[i] - ps.y[j];
+      if (j == i || dx * dx + dy * dy >= radius * radius) continue;
+      if (ps.kind[j] == Kind::fluid) want_fluid.push_back(static_cast<std::uint32_t>(j));
+      else if (ps.kind[i] == Kind::fluid) want_wall.push_back(static_cast<std::uint32_t>(j));
+    }
+    const auto f = g.fluid_neighbours(i), w = g.wall_neighbours(i);
+    const std::vector<std::uint32_t> got_fluid(f.first, f.first + f.n), got_wall(w.first, w.first + w.n);
+    EXPECT_TRUE(std::is_sorted(got_fluid.begin(), got_fluid.end()) && std::is_sorted(got_wall.begin(), got_wall.end()))
+        << "particle " << i;
+    for (auto j : got_fluid) EXPECT_EQ(ps.kind[j], Kind::fluid);
+    for (auto j : got_wall) EXPECT_NE(ps.kind[j], Kind::fluid);
+    if (ps.kind[i] != Kind::fluid) EXPECT_TRUE(got_wall.empty()) << "a wall particle lists only fluid";
+    if (exact) {
+      EXPECT_EQ(got_fluid, want_fluid) << "particle " << i;
+      EXPECT_EQ(got_wall, want_wall) << "particle " << i;
+    } else {  // every pair within the radius is listed
+      for (auto j : want_fluid) EXPECT_TRUE(std::binary_search(got_fluid.begin(), got_fluid.end(), j)) << i << "-" << j;
+      for (auto j : want_wall) EXPECT_TRUE(std::binary_search(got_wall.begin(), got_wall.end(), j)) << i << "-" << j;
+    }
+  }
+}
+
+TEST(NeighbourGrid, ListsMatchBruteForceForFluidAndWalls) {
+  for (std::size_t n : {1u, 40u, 900u})
+    for (unsigned seed : {11u, 12u}) {
+      Particles ps = mixed_set(n, seed);
+      NeighbourGrid g;
+      g.rebuild(ps, kCell);
+      expect_lists_hold(ps, g, kCell, true);
+    }
+}
+
+TEST(NeighbourGrid, ListsHoldEveryPairWithinTheSupportAfterMovesBelowHalfTheSkin) {
+  Particles ps = mixed_set(1500, 13);
+  NeighbourGrid g;
+  g.rebuild(ps, kCell);
+  std::mt19937_64 rng(14);
+  std::uniform_real_distribution<double> ang(0.0, 2.0 * M_PI), len(0.0, 0.49 * 0.2 * kH);
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    const double a = ang(rng), l = len(rng);
+    ps.x[i] += l * std::cos(a);
+    ps.y[i] += l * std::sin(a);
+  }
+  expect_lists_hold(ps, g, kSupport, false);
+}
+
 TEST(NeighbourGrid, RebuildPermutesEveryFieldConsistently) {
   Particles ps = uniform_set(2000, 9, 0.8);
   std::vector<Kind> kinds{Kind::fluid, Kind::wall_interface, Kind::wall_dummy};
@@ -178,8 +245,6 @@ TEST(NeighbourGrid, RebuildPermutesEveryFieldConsistently) {
   }
   EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int c) { return c == 1; })) << "ids not a permutation";
   EXPECT_GT(moved, ps.size() / 2) << "a random set should be reordered by the cell sort";
-  EXPECT_EQ(g.x_at_rebuild(), ps.x);
-  EXPECT_EQ(g.y_at_rebuild(), ps.y);
   // Sorted by cell: every particle lies in one of its own stencil rows, and the rows of a
   // particle are contiguous ranges in increasing order.
   for (std::size_t i = 0; i < ps.size(); ++i) {
