@@ -1,5 +1,6 @@
 """Hydrostatic tank: the pressure profile against rho0 g (eta - y), the drift of the pressure
-error and of the speed over time per wall treatment, and the wall x density table."""
+error and of the speed over time per wall treatment, the four walls at two spacings (table and
+a still-water snapshot per wall), and the wall x density table."""
 import math
 
 import numpy as np
@@ -21,6 +22,74 @@ def eta_of(run):
         raise NotRun("no snapshot in the run folder")
     s0 = run.snapshot_near(snaps[0][0])
     return s0["points"][s0["kind"] == 0, 1].max() + 0.5 * run.dx
+
+
+WALLS = ("hybrid", "dummy", "lennard_jones", "dynamic")
+
+
+def walls_by_dx(ctx, rho0, g):
+    """The walls issue's claim, measured: the four walls at two spacings (a study sweeping wall
+    and dx: its table), and the still water at the end of the run, one panel per wall (finest
+    spacing), coloured by the pressure error."""
+    studies = [s for s in ctx.studies_with("wall") if "dx" in s.axis_parameters()]
+    if not studies:
+        ctx.not_run("wall x spacing table", "no study sweeping wall and dx has been run")
+        ctx.not_run("still water per wall", "no study sweeping wall and dx has been run")
+        return
+    s = studies[0]
+    runs = [(row, s.run_of(row)) for row in s.rows]
+    rows = [["wall", "Δ (m)", "H/Δ", "status", "L2 p error", "near-wall rms", "max speed (m/s)",
+             "wall gap / Δ", "penetrated", "lost"]]
+    for row, r in sorted(runs, key=lambda x: (WALLS.index(x[0]["inputs"].get("wall", "hybrid"))
+                                               if x[0]["inputs"].get("wall") in WALLS else 9,
+                                               -float(x[0]["inputs"].get("dx", 0) or 0))):
+        m = row.get("metrics", {})
+        dx = r.dx if r else float(row["inputs"].get("dx", math.nan))
+        rows.append([row["inputs"].get("wall"), fmt(dx, "g"), fmt(0.6 / dx, ".0f"), row.get("status"),
+                     fmt(m.get("pressure_l2_error"), ".3g"), fmt(m.get("near_wall_pressure_rms"), ".3g"),
+                     fmt(m.get("max_speed"), ".3g"), fmt(m.get("wall_gap"), ".3g"), fmt(m.get("penetrated"), "g"),
+                     fmt(m.get("lost"), "g")])
+    ctx.text(f"The four walls at two spacings ({s.name}; errors over ρ₀ g H; max speed after t = 1 s, "
+             "target below 0.01 √(gH) = 0.024 m/s for the hybrid wall):")
+    ctx.table(rows)
+    finest = {}
+    for row, r in runs:
+        w = row["inputs"].get("wall")
+        if r is not None and r.snapshots() and (w not in finest or r.dx < finest[w].dx):
+            finest[w] = r
+    shown = [w for w in WALLS if w in finest]
+    with ctx.figure("still_water_per_wall", "Still water at the end of the run per wall treatment "
+                    f"({s.name}, finest Δ of the study: "
+                    f"{', '.join(f'{w} {finest[w].dx:g} m' for w in shown)}; t_end = "
+                    f"{finest[shown[0]].summary.get('t_end', 0) if shown else 0:g} s): fluid particles coloured by "
+                    "(p - ρ₀ g (η - y)) / (ρ₀ g H), wall particles grey.",
+                    size=(6.6, 4.4)) as fig:
+        if not shown:
+            raise NotRun("no run of the study wrote a snapshot")
+        lim = 0.0
+        data = []
+        for w in shown:
+            r = finest[w]
+            snap = r.snapshot_near(r.snapshots()[-1][0])
+            eta = eta_of(r)
+            err = (snap["pressure"] - rho0 * g * (eta - snap["points"][:, 1])) / (rho0 * g * 0.6)
+            f = snap["kind"] == 0
+            lim = max(lim, np.percentile(np.abs(err[f]), 99))
+            data.append((w, r, snap, err))
+        for k, (w, r, snap, err) in enumerate(data):
+            ax = fig.add_subplot(2, 2, k + 1)
+            xy, f = snap["points"], snap["kind"] == 0
+            size = max(0.3, min(4.0, 2500.0 / max(1, f.sum())))
+            ax.scatter(xy[~f, 0], xy[~f, 1], s=size * 0.5, c="0.6", lw=0)
+            sc = ax.scatter(xy[f, 0], xy[f, 1], s=size, c=100 * err[f], cmap="coolwarm", vmin=-100 * lim,
+                            vmax=100 * lim, lw=0)
+            ax.set_aspect("equal")
+            ax.set_xlim(-0.12, 1.12)
+            ax.set_ylim(-0.12, 0.7)
+            ax.set_title(f"{w}: L2 {100 * r.metric('pressure_l2_error'):.2g} %, max speed "
+                         f"{r.metric('max_speed'):.2g} m/s", fontsize=7)
+            ax.tick_params(labelsize=6)
+        fig.colorbar(sc, ax=fig.axes, label="pressure error (% of ρ₀ g H)", shrink=0.7)
 
 
 def build(ctx):
@@ -80,6 +149,8 @@ def build(ctx):
         ax2.set_xlabel("t (s)")
         ax2.set_ylabel("largest fluid speed (m/s)")
         ax2.legend(fontsize=6)
+
+    walls_by_dx(ctx, rho0, g)
 
     walls = [s for s in ctx.studies_with("wall") if "density" in s.axis_parameters()]
     if not walls:

@@ -22,6 +22,7 @@ FIGURES = ["elliptical_drop_setup", "elliptical_drop_shape", "elliptical_drop_er
            "elliptical_drop_convergence_coarse_elliptical_drop_semi_minor_axis",
            "elliptical_drop_cost_coarse_elliptical_drop",
            "hydrostatic_tank_setup", "hydrostatic_tank_pressure_profile", "hydrostatic_tank_drift",
+           "hydrostatic_tank_still_water_per_wall",
            "hydrostatic_tank_cost_coarse_hydrostatic_tank",
            "dam_break_front_setup", "dam_break_front_front", "dam_break_front_snapshots", "dam_break_front_cost",
            "dam_break_pressure_setup", "dam_break_pressure_pressure", "dam_break_pressure_snapshots",

@@ -21,21 +21,21 @@ compare() {  # compare REF DIR: same final state and outputs
 # The reference: uninterrupted, restart files every 0.03 s and at the end.
 expect_rc 0 run --out "$out/ref" --checkpoint-every 0.03
 
-# Stopped at step 150 (between two periodic checkpoints), then resumed.
-NAPPE_STOP_AFTER_STEPS=150 expect_rc 5 run --out "$out/a" --checkpoint-every 0.03
+# Stopped at step 110 of 160 (between two periodic checkpoints), then resumed.
+NAPPE_STOP_AFTER_STEPS=110 expect_rc 5 run --out "$out/a" --checkpoint-every 0.03
 grep -q '"status": "interrupted"' "$out/a/summary.json" || fail "summary.json does not say interrupted"
-grep -q 'stopped by NAPPE_STOP_AFTER_STEPS at t = .* step 150' "$out/last.log" || fail "no stop diagnosis"
+grep -q 'stopped by NAPPE_STOP_AFTER_STEPS at t = .* step 110' "$out/last.log" || fail "no stop diagnosis"
 [ -s "$out/a/restart.bin" ] && [ ! -e "$out/a/restart.bin.tmp" ] || fail "no restart.bin (or a stray .tmp)"
 expect_rc 0 run --out "$out/a" --checkpoint-every 0.03 --resume
 compare "$out/ref" "$out/a"
-echo "stop at step 150 + resume: identical"
+echo "stop at step 110 + resume: identical"
 
-# Stopped twice (steps 40 and 250), the first time without periodic checkpoints.
+# Stopped twice (steps 40 and 130), the first time without periodic checkpoints.
 NAPPE_STOP_AFTER_STEPS=40 expect_rc 5 run --out "$out/b"
-NAPPE_STOP_AFTER_STEPS=250 expect_rc 5 run --out "$out/b" --resume --checkpoint-every 0.03
+NAPPE_STOP_AFTER_STEPS=130 expect_rc 5 run --out "$out/b" --resume --checkpoint-every 0.03
 expect_rc 0 run --out "$out/b" --resume --checkpoint-every 0.03
 compare "$out/ref" "$out/b"
-echo "stops at steps 40 and 250 + resumes: identical"
+echo "stops at steps 40 and 130 + resumes: identical"
 
 # Resuming a finished run only reports it again.
 expect_rc 0 run --out "$out/b" --resume --checkpoint-every 0.03
