@@ -4,7 +4,9 @@
 # When STUDIES holds no study.json (nothing run yet), or COARSE=ALWAYS, the coarse set
 # reports/coarse/*.toml is run first (into BUILD/studies-coarse, or STUDIES with COARSE=ALWAYS)
 # and the report is made from it. FORCE=ON reruns the coarse runs even if their inputs are
-# unchanged. The manifest goes beside the PDF (<name>.json).
+# unchanged. The manifest goes beside the PDF (<name>.json). The weir's SPH-against-FV pages
+# use -DFV_RUN=<folder of a `nappe fv` run>, by default the nightly interFoam run at 1 cm
+# (BUILD/runs-ctest/fv_weir_paper) or, without it, the fast pipeline test's tiny run.
 foreach(v NAPPE PYTHON SOURCE BUILD STUDIES OUT)
   if(NOT DEFINED ${v})
     message(FATAL_ERROR "report.cmake: -D${v}=... is required")
@@ -32,12 +34,24 @@ if(COARSE STREQUAL "ALWAYS" OR NOT have)
     endif()
   endforeach()
 endif()
+if(NOT DEFINED FV_RUN)
+  foreach(candidate fv_weir_paper fv_weir_pipeline)
+    if(EXISTS "${BUILD}/runs-ctest/${candidate}/summary.json")
+      set(FV_RUN "${BUILD}/runs-ctest/${candidate}")
+      break()
+    endif()
+  endforeach()
+endif()
+set(fv_args)
+if(FV_RUN)
+  set(fv_args --fv-run "${FV_RUN}")
+endif()
 get_filename_component(out_dir "${OUT}" DIRECTORY)
 get_filename_component(out_name "${OUT}" NAME_WE)
 execute_process(COMMAND "${PYTHON}" "${SOURCE}/reports/make_report.py" --studies "${studies}"
                         --runs "${BUILD}/runs-ctest" --source "${SOURCE}"
                         --bench "${BUILD}/bench/results.json" --bench "${SOURCE}/bench/results.json"
-                        --out "${OUT}" --manifest "${out_dir}/${out_name}.json"
+                        --out "${OUT}" --manifest "${out_dir}/${out_name}.json" ${fv_args}
                 RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "make_report.py failed (exit ${rc})")

@@ -6,7 +6,7 @@ import os
 
 import numpy as np
 
-from nappe_report.data import read_csv
+from nappe_report.data import read_csv, read_json
 from nappe_report.document import NotRun
 from nappe_report.plots import draw_scene
 
@@ -126,7 +126,11 @@ def fv_against_sph(ctx, run):
         return
     try:
         from fv import compare
-        res = compare.compare(run.folder, fv, os.path.join(ctx.report.figure_dir, "fv"))
+        # The paper's times that both runs reached (a short FV run, such as the fast pipeline
+        # test's, is compared at its own end).
+        reached = min(run.summary.get("t_end", 0.0), (read_json(os.path.join(fv, "summary.json")) or {}).get("t_end", 0.0))
+        times = [t for t in compare.PAPER_TIMES if t <= reached + 1e-9] or [reached]
+        res = compare.compare(run.folder, fv, os.path.join(ctx.report.figure_dir, "fv"), times=times)
     except Exception as e:  # the comparison never stops the report
         ctx.not_run("SPH against finite volumes", f"{type(e).__name__}: {e}")
         return

@@ -46,7 +46,10 @@ def main():
     ap.add_argument("--pdf", required=True)
     ap.add_argument("--reused", help="study.json of a study run twice: every run must be reused")
     ap.add_argument("--studies", help="folder of the coarse studies: tables checked")
+    ap.add_argument("--fv", action="store_true", help="an FV run was given: the SPH-against-FV figures must be there")
     a = ap.parse_args()
+    if a.fv:
+        FIGURES.extend(f"weir_fv_{k}_0" for k in ("free_surface", "discharge", "head", "rating", "reservoir_pressure"))
 
     check(os.path.exists(a.pdf) and os.path.getsize(a.pdf) > 50_000, f"{a.pdf} missing or under 50 kB")
     m = json.load(open(a.manifest))

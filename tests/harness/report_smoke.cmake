@@ -17,7 +17,13 @@ execute_process(COMMAND "${NAPPE}" study "${SOURCE}/reports/coarse/elliptical_dr
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "second nappe study failed (exit ${rc})")
 endif()
-execute_process(COMMAND "${PYTHON}" "${CMAKE_CURRENT_LIST_DIR}/check_report.py"
+# The weir's SPH-against-FV pages come from the FV pipeline test's run (report.cmake picks it),
+# which exists where OpenFOAM is installed: then its figures are required too.
+set(fv_flag)
+if(EXISTS "${BUILD}/runs-ctest/fv_weir_pipeline/summary.json")
+  set(fv_flag --fv)
+endif()
+execute_process(COMMAND "${PYTHON}" "${CMAKE_CURRENT_LIST_DIR}/check_report.py" ${fv_flag}
                         --manifest "${OUT_DIR}/verification-report.json" --pdf "${OUT_DIR}/verification-report.pdf"
                         --reused "${studies}/elliptical_drop/study.json" --studies "${studies}"
                 RESULT_VARIABLE rc)

@@ -4,7 +4,8 @@
 #              R/dx = 5, 10, 20; tank H/dx = 12 to 0.2 s per wall x density; critical CFL per
 #              integrator; one coarse run of each dam break and of the weir), runs one study a
 #              second time (every run must be reused), renders the report and checks that every
-#              section and figure is there and not empty (check_report.py).
+#              section and figure is there and not empty (check_report.py), with the weir's
+#              SPH-against-FV figures from the FV pipeline test's run where OpenFOAM is installed.
 # nightly      one test per study file next to a case (verification/*/study*.toml,
 #              validation/*/study*.toml) into build/studies, sharing one run pool (runs with the
 #              same inputs run once); a study whose case does not exist yet is skipped. The
@@ -15,7 +16,7 @@ add_test(NAME report_smoke
          COMMAND ${CMAKE_COMMAND} -DNAPPE=$<TARGET_FILE:nappe> -DPYTHON=${NAPPE_PYTHON}
                  -DSOURCE=${CMAKE_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR}
                  -DOUT_DIR=${CMAKE_BINARY_DIR}/report-smoke -P ${CMAKE_CURRENT_LIST_DIR}/report_smoke.cmake)
-set_tests_properties(report_smoke PROPERTIES LABELS "fast;report" TIMEOUT 900
+set_tests_properties(report_smoke PROPERTIES LABELS "fast;report" TIMEOUT 900 DEPENDS fv.weir_pipeline
                      ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 file(GLOB NAPPE_STUDY_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/*/study*.toml
