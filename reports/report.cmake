@@ -46,6 +46,13 @@ set(fv_args)
 if(FV_RUN)
   set(fv_args --fv-run "${FV_RUN}")
 endif()
+# The 10 s comparison (reservoir pressure at 10 s): the nightly interFoam run at 2 cm to 10 s.
+if(NOT DEFINED FV_RUN_LONG AND EXISTS "${BUILD}/runs-ctest/fv_weir_10s/summary.json")
+  set(FV_RUN_LONG "${BUILD}/runs-ctest/fv_weir_10s")
+endif()
+if(FV_RUN_LONG)
+  list(APPEND fv_args --fv-run-long "${FV_RUN_LONG}")
+endif()
 get_filename_component(out_dir "${OUT}" DIRECTORY)
 get_filename_component(out_name "${OUT}" NAME_WE)
 execute_process(COMMAND "${PYTHON}" "${SOURCE}/reports/make_report.py" --studies "${studies}"

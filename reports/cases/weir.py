@@ -119,10 +119,24 @@ def build(ctx):
 
 
 def fv_against_sph(ctx, run):
-    """SPH against the finite-volume run (reports/fv/compare.py), when the report is given one."""
-    fv = ctx.options.get("fv_run")
+    """SPH against the finite-volume runs (reports/fv/compare.py), when the report is given them:
+    the 1 s run against the case's run (the paper's figures 3-9 side by side), and the 10 s run
+    against the longest SPH weir run (the reservoir pressure at 10 s)."""
+    compare_pair(ctx, run, ctx.options.get("fv_run"), "fv", "SPH against finite volumes",
+                 "make_report.py --fv-run FOLDER")
+    long_fv = ctx.options.get("fv_run_long")
+    longest = max((r for r in ctx.runs if r.status == "completed"), key=lambda r: r.summary.get("t_end", 0), default=None)
+    if long_fv and longest is not None and longest.summary.get("t_end", 0) >= 5.0:
+        compare_pair(ctx, longest, long_fv, "fv_long", "SPH against finite volumes over 10 s", "")
+    else:
+        ctx.not_run("SPH against finite volumes over 10 s",
+                    "no FV run to 10 s given (make_report.py --fv-run-long FOLDER)" if not long_fv
+                    else "no SPH weir run of 5 s or longer")
+
+
+def compare_pair(ctx, run, fv, tag, what, how):
     if not fv:
-        ctx.not_run("SPH against finite volumes", "no FV run given (make_report.py --fv-run FOLDER)")
+        ctx.not_run(what, f"no FV run given ({how})")
         return
     try:
         from fv import compare
@@ -130,12 +144,12 @@ def fv_against_sph(ctx, run):
         # test's, is compared at its own end).
         reached = min(run.summary.get("t_end", 0.0), (read_json(os.path.join(fv, "summary.json")) or {}).get("t_end", 0.0))
         times = [t for t in compare.PAPER_TIMES if t <= reached + 1e-9] or [reached]
-        res = compare.compare(run.folder, fv, os.path.join(ctx.report.figure_dir, "fv"), times=times)
+        res = compare.compare(run.folder, fv, os.path.join(ctx.report.figure_dir, tag), times=times)
     except Exception as e:  # the comparison never stops the report
-        ctx.not_run("SPH against finite volumes", f"{type(e).__name__}: {e}")
+        ctx.not_run(what, f"{type(e).__name__}: {e}")
         return
-    ctx.text(res.get("text", ""))
+    ctx.text(f"<b>{what}</b> (SPH: {run.describe()}; FV: {fv}). " + res.get("text", ""))
     for k, v in res.items():
         for i, path in enumerate(v if isinstance(v, list) else [v] if k != "text" else []):
-            ctx.report.image(ctx.section, f"weir_fv_{k}_{i}", path,
+            ctx.report.image(ctx.section, f"weir_{tag}_{k}_{i}", path,
                              f"Weir, SPH ({run.describe()}) against FV ({fv}): {k.replace('_', ' ')}.")

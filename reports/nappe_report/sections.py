@@ -185,8 +185,46 @@ def stability(rep, sec, studies):
         rep.table(sec, rows, widths=[4.5 * cm, 2.6 * cm, 2.2 * cm, 2.2 * cm, 1.2 * cm, 5.2 * cm])
 
 
+def performance_targets(rep, sec, bench):
+    """The performance issue's figures against their targets (bench/run_benchmarks.py), and the
+    cost per particle update against the particle count."""
+    m = bench.get("machine", {})
+    rep.text(sec, f"bench/run_benchmarks.py, {esc(m.get('date', ''))}, commit {esc(m.get('commit', '?'))}, "
+                  f"{esc(m.get('cpu', ''))}, {esc(m.get('cores', '?'))} cores, load {fmt(m.get('load_average_at_start'), '.1f')} "
+                  "at the start (timings on this machine vary by ~30 %; ratios are measured in one run):")
+    names = {"updates_per_cpu_second": "particle updates per CPU-second (dam break, ~1e5 fluid, 2 threads)",
+             "thread_speedup": "speed-up 1 → 2 threads", "weir_main_job_wall_seconds": "weir 1 cm, t = 1 s, wall s",
+             "scaling_spread": "cost per update 1e4 → 1e6: max/min - 1", "bytes_per_particle": "peak RSS / particle (B)",
+             "pysph_ratio": "PySPH dam_break_2d wall / nappe wall (2 threads)"}
+    rows = [["figure", "measured", "target", "met"]]
+    for k, v in bench["verdicts"].items():
+        rows.append([names.get(k, k), fmt(v.get("value"), ".3g"), ("≥ " if v.get("better") == "higher" else "≤ ")
+                     + fmt(v.get("target"), ".3g"), {True: "yes", False: "MISS", None: "not measured"}[v.get("met")]])
+    rep.table(sec, rows, widths=[8 * cm, 3 * cm, 3 * cm, 2.5 * cm])
+    sc = bench.get("scaling") or []
+    if sc:
+        with rep.figure(sec, "performance_scaling", "Cost per particle update (CPU seconds per fluid particle per RHS "
+                        "evaluation) and memory per particle against the number of particles: PySPH's dam-break "
+                        "geometry (bench/dam_break_pysph.toml), ~40 RK4 steps, 2 threads.") as fig:
+            ax1, ax2 = fig.add_subplot(121), fig.add_subplot(122)
+            n = [p["particles"] for p in sc]
+            ax1.semilogx(n, [1e9 * p["cpu_seconds_per_update"] for p in sc], "o-")
+            ax1.set_xlabel("particles (fluid + wall)")
+            ax1.set_ylabel("CPU ns per particle update")
+            ax1.set_ylim(bottom=0)
+            ax2.semilogx(n, [p["bytes_per_particle"] for p in sc], "o-")
+            ax2.axhline(400, color="k", ls="--", lw=0.7, label="target 400 B")
+            ax2.set_xlabel("particles (fluid + wall)")
+            ax2.set_ylabel("peak RSS / particle (B)")
+            ax2.legend(fontsize=6)
+
+
 def performance(rep, sec, contexts, studies, bench_files):
     bench = next((read_json(p) for p in bench_files if p and os.path.exists(p)), None)
+    if bench and bench.get("verdicts"):
+        performance_targets(rep, sec, bench)
+    else:
+        rep.not_run(sec, "performance figures", "no bench/results.json (run /usr/bin/python3 bench/run_benchmarks.py)")
     if bench and bench.get("benchmarks"):
         ctx = bench.get("context", {})
         rep.text(sec, f"Micro-benchmarks (bench/results.json, Google Benchmark; {esc(ctx.get('date', ''))}, "

@@ -134,19 +134,24 @@ TEST(NeighbourGrid, EmptySetAndSingleParticle) {
   EXPECT_TRUE(via_grid(ps, g, kSupport).empty());
 }
 
-TEST(NeighbourGrid, PairsStillFoundAfterMovesSmallerThanHalfTheSkin) {
-  // The header's promise: between rebuilds, moves below skin/2 keep every pair within the
-  // support in the stencil (the integrator relies on it within one step).
-  Particles ps = uniform_set(1500, 7, 0.02 * std::sqrt(1500.0));
-  NeighbourGrid g;
-  g.rebuild(ps, kCell);
-  std::mt19937_64 rng(8);
+// Moves every particle by a random vector shorter than half the skin (0.2 h here).
+void move_below_half_the_skin(Particles& ps, unsigned seed) {
+  std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> ang(0.0, 2.0 * M_PI), len(0.0, 0.49 * 0.2 * kH);
   for (std::size_t i = 0; i < ps.size(); ++i) {
     const double a = ang(rng), l = len(rng);
     ps.x[i] += l * std::cos(a);
     ps.y[i] += l * std::sin(a);
   }
+}
+
+TEST(NeighbourGrid, PairsStillFoundAfterMovesSmallerThanHalfTheSkin) {
+  // The header's promise: between rebuilds, moves below skin/2 keep every pair within the
+  // support in the stencil (the integrator relies on it within one step).
+  Particles ps = uniform_set(1500, 7, 0.02 * std::sqrt(1500.0));
+  NeighbourGrid g;
+  g.rebuild(ps, kCell);
+  move_below_half_the_skin(ps, 8);
   EXPECT_TRUE(via_grid(ps, g, kSupport) == brute_force(ps, kSupport));
 }
 
@@ -204,13 +209,7 @@ TEST(NeighbourGrid, ListsHoldEveryPairWithinTheSupportAfterMovesBelowHalfTheSkin
   Particles ps = mixed_set(1500, 13);
   NeighbourGrid g;
   g.rebuild(ps, kCell);
-  std::mt19937_64 rng(14);
-  std::uniform_real_distribution<double> ang(0.0, 2.0 * M_PI), len(0.0, 0.49 * 0.2 * kH);
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    const double a = ang(rng), l = len(rng);
-    ps.x[i] += l * std::cos(a);
-    ps.y[i] += l * std::sin(a);
-  }
+  move_below_half_the_skin(ps, 14);
   expect_lists_hold(ps, g, kSupport, false);
 }
 
