@@ -15,7 +15,14 @@ using RateFn = std::function<void(Particles&, Rates&)>;
 
 struct StateCopy {
   std::vector<double> x, y, u, v, rho;
-  void save(const Particles& ps) { x = ps.x; y = ps.y; u = ps.u; v = ps.v; rho = ps.rho; }
+  void save(const Particles& ps) {
+    const std::size_t n = ps.size();
+    for (auto* f : {&x, &y, &u, &v, &rho}) f->resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] = ps.x[i]; y[i] = ps.y[i]; u[i] = ps.u[i]; v[i] = ps.v[i]; rho[i] = ps.rho[i];
+    }
+  }
   void restore(Particles& ps) const { ps.x = x; ps.y = y; ps.u = u; ps.v = v; ps.rho = rho; }
 };
 

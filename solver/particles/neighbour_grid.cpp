@@ -32,12 +32,12 @@ void NeighbourGrid::rebuild(Particles& ps, double cell_size) {
   const std::size_t nkey = 2 * ncell;
   cell_of_.resize(n);
   count_.assign(nkey + 1, 0);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t c = static_cast<std::size_t>(cell_y(ps.y[i])) * nx_ + cell_x(ps.x[i]);
-    const std::size_t key = 2 * c + (ps.kind[i] == Kind::fluid ? 0 : 1);
-    cell_of_[i] = static_cast<std::uint32_t>(key);
-    ++count_[key + 1];
+    cell_of_[i] = static_cast<std::uint32_t>(2 * c + (ps.kind[i] == Kind::fluid ? 0 : 1));
   }
+  for (std::size_t i = 0; i < n; ++i) ++count_[cell_of_[i] + 1];
   start_.assign(nkey + 1, 0);
   for (std::size_t c = 0; c < nkey; ++c) start_[c + 1] = start_[c] + count_[c + 1];
   order_.resize(n);

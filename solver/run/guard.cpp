@@ -1,5 +1,6 @@
 #include "run/guard.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -15,7 +16,17 @@ GuardVerdict check_state(const Particles& ps, double rho0, double max_dev) {
   const auto bad = [&](std::size_t i, const char* q, double val) {
     v.ok = false; v.quantity = q; v.id = ps.id[i]; v.x = ps.x[i]; v.y = ps.y[i]; v.value = val;
   };
-  for (std::size_t i = 0; i < ps.size() && v.ok; ++i) {
+  // The first offending particle in store order (found in parallel, then diagnosed alone).
+  const std::size_t n = ps.size();
+  std::size_t first = n;
+#pragma omp parallel for schedule(static) reduction(min : first)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ps.kind[i] != Kind::fluid && ps.rho[i] == rho0) continue;
+    const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.y[i]) && std::isfinite(ps.u[i]) &&
+                        std::isfinite(ps.v[i]) && std::isfinite(ps.rho[i]);
+    if (!finite || std::abs(ps.rho[i] / rho0 - 1.0) > max_dev) first = std::min(first, i);
+  }
+  for (std::size_t i = first; i < n && v.ok; ++i) {
     if (ps.kind[i] != Kind::fluid && ps.rho[i] == rho0) continue;
     if (!std::isfinite(ps.x[i]) || !std::isfinite(ps.y[i])) bad(i, "position", std::isfinite(ps.x[i]) ? ps.y[i] : ps.x[i]);
     else if (!std::isfinite(ps.u[i]) || !std::isfinite(ps.v[i])) bad(i, "velocity", std::isfinite(ps.u[i]) ? ps.v[i] : ps.u[i]);

@@ -164,14 +164,16 @@ nlohmann::json evaluate_checks(const Case& c, const Metrics& m, bool& all_pass) 
 // step (it binds only above Mach ~0.1). Without fluid: `fallback`. vmax: the largest speed.
 double cfl_time_step(const Particles& ps, const TaitEOS& eos, double h, double cfl, double skin, double fallback,
                      double& vmax) {
-  double inv_dt = 0;
-  vmax = 0;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
+  double inv_dt = 0, vm = 0;
+  const std::size_t n = ps.size();
+#pragma omp parallel for schedule(static) reduction(max : vm, inv_dt)
+  for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] != Kind::fluid) continue;
     const double speed = std::hypot(ps.u[i], ps.v[i]);
-    vmax = std::max(vmax, speed);
+    vm = std::max(vm, speed);
     inv_dt = std::max(inv_dt, std::max(eos.sound_speed(ps.rho[i]), speed) / h);
   }
+  vmax = vm;
   double dt = inv_dt > 0 ? cfl / inv_dt : fallback;
   if (vmax > 0) dt = std::min(dt, 0.25 * skin / vmax);
   return dt;
