@@ -62,7 +62,9 @@ def main(argv=None):
     def is_case(name):
         return name in cases.KNOWN or any(os.path.exists(os.path.join(a.source, top, name, "case.toml"))
                                           for top in ("verification", "validation"))
-    loose = [r for r in loose if is_case(r.case_name)]
+    # FV run folders (`nappe fv`, method "fv-vof") are not SPH runs of the case: the weir's
+    # comparison takes them through --fv-run / --fv-run-long.
+    loose = [r for r in loose if is_case(r.case_name) and not str(r.summary.get("method", "")).startswith("fv")]
     all_runs, seen = [], set()
     for r in loose + [r for s in studies for r in s.runs()]:
         if r.folder not in seen:
