@@ -152,6 +152,7 @@ def pysph(work, nappe):
     return {"status": "measured", "command": "python3 -m pysph.examples.dam_break_2d --tf 1.0 --openmp",
             "pysph_first_run_seconds": times[0], "pysph_wall_seconds": times[1],
             "pysph_particles": int(m.group(1)) if m else 3938,
+            "pysph_particles_from": "its output" if m else "the performance issue (not found in its output)",
             "nappe": ours, "nappe_wall_seconds": ours["wall_seconds"],
             "ratio": times[1] / ours["wall_seconds"]}
 
@@ -249,11 +250,13 @@ def main():
     two = nappe_run(nappe, os.path.join(work, "upd2"), 2, dx, t)
     res["updates"] = {"one_thread": one, "two_threads": two, "speedup": one["wall_seconds"] / two["wall_seconds"]}
 
-    # 2. Scaling from 1e4 to 1e6 fluid particles (2 threads), ~40 steps each.
+    # 2. Scaling from 1e4 to 1e6 fluid particles (2 threads): 40 steps at 1e5 and above, more
+    # below (4e6 particle-steps at least: a run of a fraction of a second is mostly noise).
     res["scaling"] = []
     for n in ([1e4, 3e4, 1e5, 3e5] + ([] if a.quick else [1e6])):
         d = dx_for_fluid(n)
-        res["scaling"].append(nappe_run(nappe, os.path.join(work, f"scale{int(n)}"), 2, d, t_for_steps(d, 40)))
+        steps = max(40, int(4e6 / n))
+        res["scaling"].append(nappe_run(nappe, os.path.join(work, f"scale{int(n)}"), 2, d, t_for_steps(d, steps)))
 
     # 3. The weir as the main job runs it.
     if not a.quick:
