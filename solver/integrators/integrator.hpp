@@ -18,7 +18,7 @@ struct StateCopy {
   void save(const Particles& ps) {
     const std::size_t n = ps.size();
     for (auto* f : {&x, &y, &u, &v, &rho}) f->resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (std::size_t i = 0; i < n; ++i) {
       x[i] = ps.x[i]; y[i] = ps.y[i]; u[i] = ps.u[i]; v[i] = ps.v[i]; rho[i] = ps.rho[i];
     }

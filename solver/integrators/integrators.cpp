@@ -9,7 +9,7 @@ namespace {
 // a = base + s * k, for every state field
 void axpy_state(Particles& ps, const StateCopy& base, double s, const Rates& k) {
   const std::size_t n = ps.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     ps.x[i] = base.x[i] + s * k.dx[i];
     ps.y[i] = base.y[i] + s * k.dy[i];
@@ -21,7 +21,7 @@ void axpy_state(Particles& ps, const StateCopy& base, double s, const Rates& k) 
 void accumulate(Rates& acc, double w, const Rates& k, bool first) {
   const std::size_t n = k.dx.size();
   acc.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     if (first) {
       acc.dx[i] = w * k.dx[i]; acc.dy[i] = w * k.dy[i]; acc.du[i] = w * k.du[i];
@@ -59,7 +59,7 @@ void PredictorCorrector::step(Particles& ps, double dt, const RateFn& rates) {
   rates(ps, k_);
   axpy_state(ps, start_, 0.5 * dt, k_);
   const std::size_t n = ps.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     ps.x[i] = 2.0 * ps.x[i] - start_.x[i];
     ps.y[i] = 2.0 * ps.y[i] - start_.y[i];
@@ -80,7 +80,7 @@ void Symplectic::step(Particles& ps, double dt, const RateFn& rates) {
   start_.save(ps);
   rates(ps, k0_);
   const std::size_t n = ps.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] == Kind::fluid) {
       ps.x[i] += dt * (start_.u[i] + 0.5 * dt * k0_.du[i]);
@@ -91,7 +91,7 @@ void Symplectic::step(Particles& ps, double dt, const RateFn& rates) {
     ps.rho[i] += dt * k0_.drho[i];
   }
   rates(ps, k_);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     ps.u[i] = start_.u[i] + 0.5 * dt * (k0_.du[i] + k_.du[i]);
     ps.v[i] = start_.v[i] + 0.5 * dt * (k0_.dv[i] + k_.dv[i]);

@@ -32,7 +32,7 @@ void NeighbourGrid::rebuild(Particles& ps, double cell_size) {
   const std::size_t nkey = 2 * ncell;
   cell_of_.resize(n);
   count_.assign(nkey + 1, 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     const std::size_t c = static_cast<std::size_t>(cell_y(ps.y[i])) * nx_ + cell_x(ps.x[i]);
     cell_of_[i] = static_cast<std::uint32_t>(2 * c + (ps.kind[i] == Kind::fluid ? 0 : 1));

@@ -9,7 +9,7 @@ template <class T>
 void apply_order(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& tmp) {
   tmp.resize(order.size());
   const std::size_t n = order.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (std::size_t i = 0; i < n; ++i) tmp[i] = a[order[i]];
   a.swap(tmp);
 }

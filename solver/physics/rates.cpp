@@ -25,13 +25,13 @@ void stage_fields(Particles& ps, const NeighbourGrid& grid, const K& kern, const
   sf.V.resize(n);
   sf.c.resize(n);
   const bool adami = sp.wall == WallKind::hybrid || sp.wall == WallKind::dummy;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] == Kind::fluid || sp.wall == WallKind::dynamic) ps.p[i] = eos.tait_pressure(ps.rho[i]);
     sf.V[i] = ps.m[i] / ps.rho[i];
   }
   if (adami) adami_wall_pressure(ps, grid, kern, sp, eos, sf.V);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     if (adami && ps.kind[i] != Kind::fluid) sf.V[i] = ps.m[i] / ps.rho[i];
     sf.c[i] = eos.sound_speed(ps.rho[i]);

@@ -19,7 +19,7 @@ GuardVerdict check_state(const Particles& ps, double rho0, double max_dev) {
   // The first offending particle in store order (found in parallel, then diagnosed alone).
   const std::size_t n = ps.size();
   std::size_t first = n;
-#pragma omp parallel for schedule(static) reduction(min : first)
+#pragma omp parallel for schedule(static) reduction(min : first) if (n >= kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] != Kind::fluid && ps.rho[i] == rho0) continue;
     const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.y[i]) && std::isfinite(ps.u[i]) &&

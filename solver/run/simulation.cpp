@@ -166,7 +166,7 @@ double cfl_time_step(const Particles& ps, const TaitEOS& eos, double h, double c
                      double& vmax) {
   double inv_dt = 0, vm = 0;
   const std::size_t n = ps.size();
-#pragma omp parallel for schedule(static) reduction(max : vm, inv_dt)
+#pragma omp parallel for schedule(static) reduction(max : vm, inv_dt) if (n >= kParallelMin)
   for (std::size_t i = 0; i < n; ++i) {
     if (ps.kind[i] != Kind::fluid) continue;
     const double speed = std::hypot(ps.u[i], ps.v[i]);
@@ -368,7 +368,7 @@ int run_case(const Case& c, const RunOptions& opt) {
     // Particles that left the domain are lost: counted, then removed.
     std::vector<std::uint8_t> keep(ps.size(), 1);
     long gone = 0, newly_penetrated = 0;
-#pragma omp parallel for schedule(static) reduction(+ : gone, newly_penetrated)
+#pragma omp parallel for schedule(static) reduction(+ : gone, newly_penetrated) if (ps.size() >= kParallelMin)
     for (std::size_t i = 0; i < ps.size(); ++i) {
       if (ps.kind[i] != Kind::fluid) continue;
       if (!scene.in_domain(ps.x[i], ps.y[i])) { keep[i] = 0; ++gone; continue; }
