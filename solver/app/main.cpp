@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
   run->add_option("--dx", dx, "particle spacing Delta (m), overrides discretisation.dx")->check(kPositive);
   run->add_option("--t-end", t_end, "end time (s), overrides time.t_end")->check(kPositive);
   run->add_option("--out", out_dir, "run folder (default runs/<case>)");
-  run->add_option("--set", sets, "override a key: --set scheme.wall=dummy (repeatable)");
+  run->add_option("--set", sets, "override a key: --set scheme.wall=dummy (repeatable; wall, density, integrator, cfl, kernel: short for scheme.* and discretisation.kernel)");
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
   run->add_option("--checkpoint-every", checkpoint_every, "simulated seconds between restart files")->check(CLI::NonNegativeNumber);
   run->add_flag("--resume", resume, "continue the run in --out from its restart file");

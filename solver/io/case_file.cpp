@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <span>
 #include <sstream>
@@ -330,7 +331,15 @@ void apply_override(toml::table& root, const std::string& assignment, const std:
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0)
     throw CaseError(fmt::format("{}: --set '{}': expected key=value, e.g. --set scheme.wall=dummy", file, assignment));
-  const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
+  // Short names for the scheme's interchangeable pieces: --set wall=dummy is scheme.wall.
+  static const std::map<std::string, std::string> kShort{{"wall", "scheme.wall"},
+                                                         {"density", "scheme.density"},
+                                                         {"integrator", "scheme.integrator"},
+                                                         {"cfl", "scheme.cfl"},
+                                                         {"kernel", "discretisation.kernel"}};
+  std::string key = assignment.substr(0, eq);
+  const std::string value = assignment.substr(eq + 1);
+  if (const auto it = kShort.find(key); it != kShort.end()) key = it->second;
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value);
