@@ -170,26 +170,9 @@ Metrics write_results(const Case& c, const Grid& g, const Plan& plan, const Foam
     }
     if (!samples.empty()) {
       t_last = samples.back().t;
-      const double t0 = t_last - w.window;
-      double sq = 0, sh = 0, shv = 0;
-      int n = 0;
-      const Sample* first = nullptr;
-      for (const auto& x : samples)
-        if (x.t >= t0 - 1e-9) {
-          if (!first) first = &x;
-          sq += x.q; sh += x.h0; shv += x.h0v; ++n;
-        }
-      const double q = sq / n, h0 = sh / n;
-      const double qv = first->t < t_last ? (samples.back().vol - first->vol) / (t_last - first->t) : NAN;
-      const double qr = rehbock_discharge(h0, w.crest, gr);
-      m["q"] = q;
-      m["q_volume"] = qv;
-      m["q_methods_difference"] = q / qv - 1.0;
-      m["h0"] = h0;
-      m["h0_volume"] = shv / n;
-      m["q_rehbock"] = qr;
-      m["q_error"] = q / qr - 1.0;
-      if (w.has_q_reference) m["q_reference_error"] = q / w.q_reference - 1.0;
+      std::vector<WeirSample> window;
+      for (const auto& x : samples) window.push_back({x.t, x.q, x.h0, x.h0v, x.vol});
+      weir_window_metrics(window, t_last, w.window, w.crest, gr, w.has_q_reference ? &w.q_reference : nullptr, m);
       m["reservoir_pressure_error"] = samples.back().p_err;
     }
     std::ofstream r(out / "rating.csv"), pr(out / "fv_probes.csv");

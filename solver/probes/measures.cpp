@@ -69,4 +69,28 @@ double rehbock_discharge(double h0, double w, double g) {
   return 2.0 / 3.0 * cd * std::sqrt(2.0 * g) * std::pow(h0, 1.5);
 }
 
+void weir_window_metrics(const std::vector<WeirSample>& samples, double t1, double window, double crest,
+                         double gravity, const double* q_reference, Metrics& m) {
+  const double t0 = t1 - window;
+  double sq = 0, sh = 0, shv = 0;
+  int n = 0;
+  const WeirSample* first = nullptr;
+  for (const auto& s : samples)
+    if (s.t >= t0 - 1e-9) {  // samples lie on output times >= 1e-3 s apart
+      if (!first) first = &s;
+      sq += s.q; sh += s.h0; shv += s.h0v; ++n;
+    }
+  const double q = n ? sq / n : NAN, h0 = n ? sh / n : NAN;
+  const double q_vol = first && first->t < t1 ? (samples.back().vol - first->vol) / (t1 - first->t) : NAN;
+  const double qr = rehbock_discharge(h0, crest, gravity);
+  m["q"] = q;
+  m["q_volume"] = q_vol;
+  m["q_methods_difference"] = q / q_vol - 1.0;
+  m["h0"] = h0;
+  m["h0_volume"] = n ? shv / n : NAN;
+  m["q_rehbock"] = qr;
+  m["q_error"] = q / qr - 1.0;
+  if (q_reference) m["q_reference_error"] = q / *q_reference - 1.0;
+}
+
 }  // namespace nappe

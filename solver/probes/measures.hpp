@@ -28,4 +28,16 @@ double fluid_volume(const ProbeContext& ctx, double x0, double x1);
 //   q = (2/3) Cd sqrt(2 g) h0^(3/2),  Cd = 0.611 + 0.075 h0 / w.
 double rehbock_discharge(double h0, double w, double g);
 
+// One sample of a weir's rating: time, section discharge, head at the gauge, head from the
+// reservoir volume, downstream volume (per unit width).
+struct WeirSample {
+  double t, q, h0, h0v, vol;
+};
+// The weir's metrics over the window [t1 - window, t1] of the samples (the weir_rating probe
+// and the FV reader share them): q, h0, h0_volume (window means), q_volume (downstream volume
+// rate over the window), q_methods_difference, q_rehbock (at the mean head), q_error and, with
+// a q_reference, q_reference_error. No sample in the window: NaN.
+void weir_window_metrics(const std::vector<WeirSample>& samples, double t1, double window, double crest,
+                         double gravity, const double* q_reference, Metrics& m);
+
 }  // namespace nappe

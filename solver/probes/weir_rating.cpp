@@ -44,27 +44,11 @@ class WeirRating final : public Probe {
     row.insert(row.end(), {q, q_vol, h0, h0v, qr, vol});
   }
   void finish(const ProbeContext& ctx, Metrics& m) override {
-    const double t1 = ctx.t, t0 = t1 - spec_.get("window", 0.1);
-    double sq = 0, sh = 0, shv = 0;
-    int n = 0;
-    const Sample* first = nullptr;
-    for (const auto& s : samples_)
-      if (s.t >= t0 - 1e-12) {
-        if (!first) first = &s;
-        sq += s.q; sh += s.h0; shv += s.h0v; ++n;
-      }
-    const double w = spec_.get("crest", 0);
-    const double q = n ? sq / n : NAN, h0 = n ? sh / n : NAN;
-    const double q_vol = first && first->t < t1 ? (samples_.back().vol - first->vol) / (t1 - first->t) : NAN;
-    const double qr = rehbock_discharge(h0, w, ctx.c.gravity);
-    m["q"] = q;
-    m["q_volume"] = q_vol;
-    m["q_methods_difference"] = q / q_vol - 1.0;
-    m["h0"] = h0;
-    m["h0_volume"] = n ? shv / n : NAN;
-    m["q_rehbock"] = qr;
-    m["q_error"] = q / qr - 1.0;
-    if (spec_.params.count("q_reference")) m["q_reference_error"] = q / spec_.get("q_reference", 1) - 1.0;
+    std::vector<WeirSample> window;
+    for (const auto& s : samples_) window.push_back({s.t, s.q, s.h0, s.h0v, s.vol});
+    const double q_ref = spec_.get("q_reference", 1);
+    weir_window_metrics(window, ctx.t, spec_.get("window", 0.1), spec_.get("crest", 0), ctx.c.gravity,
+                        spec_.params.count("q_reference") ? &q_ref : nullptr, m);
     m["reservoir_pressure_error"] = reservoir_pressure_error(ctx);
   }
   void write_files(const std::string& dir) const override {
