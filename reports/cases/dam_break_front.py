@@ -24,10 +24,8 @@ def reference_files(ctx, run):
 
 
 def build(ctx):
-    run = ctx.primary
+    run = ctx.primary_or_not_run("front against the experiments", "snapshots")
     if run is None:
-        for what in ("front against the experiments", "snapshots"):
-            ctx.not_run(what, "no run of this case")
         return
     series, study = ctx.series_runs("dx")
     with ctx.figure("front", f"Dam break: surge front Z = z/a against T = t\u221a(2g/a), simulation "

@@ -13,10 +13,8 @@ INTRO = ("A column 2H \u00d7 H (H = 0.6 m) runs along a dry floor and hits the r
 
 
 def build(ctx):
-    run = ctx.primary
+    run = ctx.primary_or_not_run("pressure at P1 against Buchner", "snapshots")
     if run is None:
-        for what in ("pressure at P1 against Buchner", "snapshots"):
-            ctx.not_run(what, "no run of this case")
         return
     series, study = ctx.series_runs("dx")
     probe = next((p for p in run.case.get("probe", []) if p.get("type") == "impact_pressure"), {})

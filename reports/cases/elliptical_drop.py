@@ -12,10 +12,8 @@ INTRO = ("A free water disc of radius R = 1 m under the pure strain u = -A\u2080
 
 
 def build(ctx):
-    run = ctx.primary
+    run = ctx.primary_or_not_run("shape against the exact ellipse", "semi-major axis error against time")
     if run is None:
-        ctx.not_run("shape against the exact ellipse", "no run of this case")
-        ctx.not_run("semi-major axis error against time", "no run of this case")
         return
     with ctx.figure("shape", f"Elliptical drop at t = {run.summary.get('t_end', 0):g} s: particles (coloured by "
                     f"pressure) against the exact ellipse (black) and the ellipse of the particles' second moments "

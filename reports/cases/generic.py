@@ -6,9 +6,8 @@ INTRO = "No case-specific figures: the global observables of the representative 
 
 
 def build(ctx):
-    run = ctx.primary
+    run = ctx.primary_or_not_run("observables")
     if run is None:
-        ctx.not_run("observables", "no run of this case")
         return
     with ctx.figure("globals", f"Global observables: {run.describe()}") as fig:
         pr = run.probes

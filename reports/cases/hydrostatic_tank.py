@@ -27,6 +27,14 @@ def eta_of(run):
 WALLS = ("hybrid", "dummy", "lennard_jones", "dynamic")
 
 
+def metric_cells(m):
+    """A study row's tank metrics as table cells: L2 and near-wall pressure error, max speed,
+    wall gap, penetrated, lost."""
+    return [fmt(m.get("pressure_l2_error"), ".3g"), fmt(m.get("near_wall_pressure_rms"), ".3g"),
+            fmt(m.get("max_speed"), ".3g"), fmt(m.get("wall_gap"), ".3g"), fmt(m.get("penetrated"), "g"),
+            fmt(m.get("lost"), "g")]
+
+
 def walls_by_dx(ctx, rho0, g):
     """The walls issue's claim, measured: the four walls at two spacings (a study sweeping wall
     and dx: its table), and the still water at the end of the run, one panel per wall (finest
@@ -46,9 +54,7 @@ def walls_by_dx(ctx, rho0, g):
         m = row.get("metrics", {})
         dx = r.dx if r else float(row["inputs"].get("dx", math.nan))
         rows.append([row["inputs"].get("wall"), fmt(dx, "g"), fmt(0.6 / dx, ".0f"), row.get("status"),
-                     fmt(m.get("pressure_l2_error"), ".3g"), fmt(m.get("near_wall_pressure_rms"), ".3g"),
-                     fmt(m.get("max_speed"), ".3g"), fmt(m.get("wall_gap"), ".3g"), fmt(m.get("penetrated"), "g"),
-                     fmt(m.get("lost"), "g")])
+                     *metric_cells(m)])
     ctx.text(f"The four walls at two spacings ({s.name}; errors over ρ₀ g H; max speed after t = 1 s, "
              "target below 0.01 √(gH) = 0.024 m/s for the hybrid wall):")
     ctx.table(rows)
@@ -93,10 +99,8 @@ def walls_by_dx(ctx, rho0, g):
 
 
 def build(ctx):
-    run = ctx.primary
+    run = ctx.primary_or_not_run("pressure profile", "drift per wall", "wall x density table")
     if run is None:
-        for what in ("pressure profile", "drift per wall", "wall x density table"):
-            ctx.not_run(what, "no run of this case")
         return
     phys = run.case.get("physics", {})
     rho0, g = phys.get("rho0", 1000.0), phys.get("gravity", 9.81)
@@ -162,9 +166,7 @@ def build(ctx):
     for row in s.rows:
         m = row.get("metrics", {})
         rows.append([row["inputs"].get("wall"), row["inputs"].get("density"), row.get("status"),
-                     fmt(m.get("pressure_l2_error"), ".3g"), fmt(m.get("near_wall_pressure_rms"), ".3g"),
-                     fmt(m.get("max_speed"), ".3g"), fmt(m.get("wall_gap"), ".3g"), fmt(m.get("penetrated"), "g"),
-                     fmt(m.get("lost"), "g")])
+                     *metric_cells(m)])
     r0 = s.runs()[0] if s.runs() else None
     ctx.text(f"Wall \u00d7 density treatment ({s.name}; \u0394 = {r0.dx if r0 else '?'} m, t_end = "
              f"{r0.summary.get('t_end') if r0 else '?'} s):")

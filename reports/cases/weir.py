@@ -29,11 +29,9 @@ def weir_probe(run):
 
 
 def build(ctx):
-    run = ctx.primary
+    run = ctx.primary_or_not_run("snapshots at the paper's times", "discharge and rating curve", "nappe profile",
+                                 "reservoir pressure")
     if run is None:
-        for what in ("snapshots at the paper's times", "discharge and rating curve", "nappe profile",
-                     "reservoir pressure"):
-            ctx.not_run(what, "no run of this case")
         return
     g = run.case.get("physics", {}).get("gravity", 9.81)
     w = weir_probe(run).get("crest", 0.3)

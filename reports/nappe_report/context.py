@@ -80,6 +80,13 @@ class CaseContext:
 
         return min(self.runs, key=score)
 
+    def primary_or_not_run(self, *whats):
+        """The primary run; without one, each of `whats` is marked not run and None is returned."""
+        if self.primary is None:
+            for what in whats:
+                self.not_run(what, "no run of this case")
+        return self.primary
+
     def need_primary(self):
         if self.primary is None:
             raise NotRun("no run of this case")
