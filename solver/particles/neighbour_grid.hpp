@@ -6,8 +6,8 @@
 // Between rebuilds particles may move by less than skin/2 and every pair within the support
 // is still found.
 // rebuild() also makes the neighbour lists (Verlet lists with a skin, Verlet 1967) of radius
-// cell_size, once per step: the four RK stages then walk a contiguous list of ~1.1x the pairs
-// within the support instead of scanning the ~3.3x candidates of a 3x3 cell stencil each time.
+// cell_size, once per step: the four RK stages then walk a contiguous list of ~1.4x the pairs
+// within the support instead of scanning the ~4x candidates of a 3x3 cell stencil each time.
 #include <cstdint>
 #include <memory>
 #include <vector>

@@ -161,7 +161,8 @@ nlohmann::json evaluate_checks(const Case& c, const Metrics& m, bool& all_pass) 
 
 // The time step, paper eq. 15: dt = C min_i(h / c_i, h / |u_i|) over the fluid, and no more
 // than 0.25 skin / |u|max, so that particles stay inside the neighbour grid's skin during a
-// step (it binds only above Mach ~0.1). Without fluid: `fallback`. vmax: the largest speed.
+// step (with the default skin 0.5 h and CFL 1 it binds only above |u| = c/8). Without fluid:
+// `fallback`. vmax: the largest speed.
 double cfl_time_step(const Particles& ps, const TaitEOS& eos, double h, double cfl, double skin, double fallback,
                      double& vmax) {
   double inv_dt = 0, vm = 0;

@@ -184,7 +184,9 @@ void expect_lists_hold(const Particles& ps, const NeighbourGrid& g, double radiu
         << "particle " << i;
     for (auto j : got_fluid) EXPECT_EQ(ps.kind[j], Kind::fluid);
     for (auto j : got_wall) EXPECT_NE(ps.kind[j], Kind::fluid);
-    if (ps.kind[i] != Kind::fluid) EXPECT_TRUE(got_wall.empty()) << "a wall particle lists only fluid";
+    if (ps.kind[i] != Kind::fluid) {
+      EXPECT_TRUE(got_wall.empty()) << "a wall particle lists only fluid";
+    }
     if (exact) {
       EXPECT_EQ(got_fluid, want_fluid) << "particle " << i;
       EXPECT_EQ(got_wall, want_wall) << "particle " << i;
