@@ -18,9 +18,11 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "geometry/scene.hpp"
 #include "io/case_file.hpp"
@@ -70,10 +72,15 @@ std::string strip_comments(std::istream& in) {
   return text;
 }
 
+// The solver build that ran a case: the last line of the text the inputs hash is taken of.
+std::string build_line(const std::string& version, const std::string& commit) {
+  return fmt::format("# nappe {} {}\n", version, commit);
+}
+
 // What the inputs hash is taken of: the resolved case and the solver's version and commit.
 std::string resolved_text(const Case& c) {
   std::istringstream in(resolved_toml(c));
-  return strip_comments(in) + fmt::format("# nappe {} {}\n", kVersion, kGitCommit);
+  return strip_comments(in) + build_line(kVersion, kGitCommit);
 }
 
 // A run that produced a result: it completed or blew up (an interrupted run has not finished).
@@ -161,8 +168,7 @@ std::string folder_hash(const std::string& folder) {
   const nlohmann::json s = read_json(fs::path(folder) / "summary.json");
   std::ifstream in(fs::path(folder) / "case.toml");
   if (!s.is_object() || !in) return "";
-  return inputs_hash(strip_comments(in) +
-                     fmt::format("# nappe {} {}\n", s.value("version", ""), s.value("commit", "")));
+  return inputs_hash(strip_comments(in) + build_line(s.value("version", ""), s.value("commit", "")));
 }
 
 std::string inputs_hash(const std::string& text) {
@@ -174,9 +180,10 @@ std::string inputs_hash(const std::string& text) {
   return fmt::format("{:016x}", h);
 }
 
-// Run folders elsewhere (--adopt) by inputs hash: completed or blown-up runs only.
-std::map<std::string, std::string> adoptable_runs(const RunnerOptions& opt) {
-  std::map<std::string, std::string> adoptable;
+// Run folders elsewhere (--adopt) by inputs hash: completed or blown-up runs only. Also by the
+// hash of the case alone, to name the runs of the same case that another build ran.
+AdoptIndex adoptable_runs(const RunnerOptions& opt) {
+  AdoptIndex index;
   for (const auto& top : opt.adopt) {
     std::error_code ec;
     for (auto it = fs::recursive_directory_iterator(top, ec); !ec && it != fs::recursive_directory_iterator();
@@ -189,14 +196,69 @@ std::map<std::string, std::string> adoptable_runs(const RunnerOptions& opt) {
       if (it->path().filename() != "summary.json" || !it->is_regular_file(file_ec)) continue;
       const std::string folder = it->path().parent_path().string();
       const nlohmann::json sm = read_json(it->path());
-      if (sm.is_object() && finished(run_status_named(sm.value("status", "")))) {
-        const std::string h = folder_hash(folder);
-        if (!h.empty()) adoptable.emplace(h, folder);
-      }
+      if (!sm.is_object() || !finished(run_status_named(sm.value("status", "")))) continue;
+      const std::string h = folder_hash(folder);
+      if (h.empty()) continue;
+      index.by_hash.emplace(h, folder);
+      std::ifstream in(fs::path(folder) / "case.toml");
+      const std::string build = fmt::format("nappe {} ({})", sm.value("version", "?"), sm.value("commit", "?"));
+      index.runs.push_back({folder, build, strip_comments(in)});
     }
   }
-  return adoptable;
+  return index;
 }
+
+namespace {
+
+// The lines of a resolved case as "table: line" (a table's keys with the table they sit in).
+std::multiset<std::string> keyed_lines(const std::string& text) {
+  std::multiset<std::string> out;
+  std::istringstream in(text);
+  std::string line, table;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    if (line.front() == '[') table = line;
+    else out.insert(table + " " + line);
+  }
+  return out;
+}
+
+// The first line of the resolved case that starts with `key = ` ("" if none).
+std::string line_of(const std::string& text, const std::string& key) {
+  const auto at = text.find("\n" + key + " = ");
+  return at == std::string::npos ? "" : text.substr(at + 1, text.find('\n', at + 1) - at - 1);
+}
+
+// The keys (with their table) of the lines in which two resolved cases differ, at most four.
+std::string differing_keys(const std::string& a, const std::string& b) {
+  const std::multiset<std::string> la = keyed_lines(a), lb = keyed_lines(b);
+  std::vector<std::string> only;
+  std::set_symmetric_difference(la.begin(), la.end(), lb.begin(), lb.end(), std::back_inserter(only));
+  std::set<std::string> keys;
+  for (const auto& l : only) keys.insert(l.substr(0, l.find(" = ")));
+  std::vector<std::string> first(keys.begin(), std::next(keys.begin(), std::min<std::ptrdiff_t>(4, keys.size())));
+  if (keys.size() > 4) first.emplace_back("...");
+  return fmt::format("{}", fmt::join(first, ", "));
+}
+
+// Why no adopted run fits a request when one of them ran the same case, or the same case name at
+// the same dx: another build, or these keys differ ("" when none of them is such a run).
+std::string not_adopted_because(const AdoptIndex& index, const std::string& resolved) {
+  const std::string line = build_line(kVersion, kGitCommit);
+  const std::string case_only = resolved.substr(0, resolved.size() - line.size());
+  for (const auto& r : index.runs)
+    if (r.case_text == case_only)
+      return fmt::format("not adopted: {} has the same resolved case but was run by {}, this is nappe {} ({})",
+                         r.folder, r.build, kVersion, kGitCommit);
+  const std::string name = line_of("\n" + case_only, "name"), dx = line_of(case_only, "dx");
+  for (const auto& r : index.runs)
+    if (!name.empty() && line_of("\n" + r.case_text, "name") == name && line_of(r.case_text, "dx") == dx)
+      return fmt::format("not adopted: {} is this case at this dx, but its resolved case differs in: {}", r.folder,
+                         differing_keys(r.case_text, case_only));
+  return "";
+}
+
+}  // namespace
 
 // Reuse a result of the same inputs in the pool: a summary that completed or blew up; a crash
 // (internal error, signal); a run stopped at a time limit at least as long as this one's, or
@@ -307,7 +369,7 @@ std::vector<RunResult> run_all(const std::vector<RunRequest>& reqs, const Runner
     std::fflush(stdout);
   };
 
-  const std::map<std::string, std::string> adoptable = adoptable_runs(opt);
+  const AdoptIndex adoptable = adoptable_runs(opt);
 
   // 1. Resolve every request: hash, folder, reuse; estimate the cost of the others.
   std::vector<std::pair<double, std::size_t>> todo;  // (estimated cost, index)
@@ -331,7 +393,7 @@ std::vector<RunResult> run_all(const std::vector<RunRequest>& reqs, const Runner
       report(i);
       continue;
     }
-    if (auto a = adoptable.find(r.hash); a != adoptable.end() && !opt.force) {
+    if (auto a = adoptable.by_hash.find(r.hash); a != adoptable.by_hash.end() && !opt.force) {
       r.folder = fs::absolute(a->second).string();
       read_back(r);
       r.reused = true;
@@ -339,12 +401,14 @@ std::vector<RunResult> run_all(const std::vector<RunRequest>& reqs, const Runner
       report(i);
       continue;
     }
+    const std::string why = opt.force ? "" : not_adopted_because(adoptable, texts[i]);
     if (opt.dry_run) {
       r.status = "pending";
-      r.message.clear();
+      r.message = why;
       report(i);
       continue;
     }
+    if (!why.empty() && !opt.quiet) std::printf("%s: %s\n", reqs[i].label.c_str(), why.c_str());
     // particles x steps: N t_end c0 / (cfl h)
     todo.emplace_back(estimate_particle_count(c) * c.t_end * c.effective_c0() / (c.effective_cfl() * c.h()), i);
   }

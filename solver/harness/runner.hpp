@@ -4,6 +4,7 @@
 // `threads` OpenMP threads. The folder is named by a hash of the resolved inputs (the case as
 // `nappe check` would print it, with every default filled in, plus the solver version and
 // commit), so that a run already done with the same inputs is reused, not run again.
+#include <map>
 #include <string>
 #include <vector>
 
@@ -61,6 +62,19 @@ std::string inputs_hash(const std::string& resolved_text);
 
 // The inputs hash of an existing run folder (from its case.toml and summary.json), "" if none.
 std::string folder_hash(const std::string& folder);
+
+// The finished runs under the --adopt folders: by inputs hash (the case and the build that ran
+// it), and each with its resolved case, to say why a run of the same case is not adopted (the
+// build's version or commit is part of the inputs; so is every key, defaults included).
+struct AdoptIndex {
+  struct Run {
+    std::string folder, build;  // build: "nappe VERSION (COMMIT)"
+    std::string case_text;      // its case.toml without comment lines
+  };
+  std::map<std::string, std::string> by_hash;  // inputs hash -> folder
+  std::vector<Run> runs;
+};
+AdoptIndex adoptable_runs(const RunnerOptions& opt);
 
 // Runs every request (in order of the vector, `jobs` at a time); results in the same order.
 std::vector<RunResult> run_all(const std::vector<RunRequest>& requests, const RunnerOptions& opt);
