@@ -26,12 +26,16 @@ find_package(benchmark QUIET)
 # Reports run with Debian's Python (the python3 on PATH may not see Debian's packages).
 set(NAPPE_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python 3 with matplotlib, numpy, reportlab and vtk")
 
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE NAPPE_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT NAPPE_GIT_COMMIT)
-  set(NAPPE_GIT_COMMIT "unknown")
-endif()
-configure_file(solver/version.hpp.in ${CMAKE_BINARY_DIR}/generated/version.hpp @ONLY)
+# The version and commit the binary names (nappe --version, summary.json, every run's inputs
+# hash): written at configure and again at every build (cmake/version.cmake), so that a commit
+# made after cmake configured is not hidden behind the old one.
+set(NAPPE_VERSION_CPP ${CMAKE_BINARY_DIR}/generated/version.cpp)
+set(_nappe_version_args -DSRC=${CMAKE_SOURCE_DIR} -DIN=${CMAKE_SOURCE_DIR}/solver/version.cpp.in
+                        -DOUT=${NAPPE_VERSION_CPP} -DVERSION=${PROJECT_VERSION})
+execute_process(COMMAND ${CMAKE_COMMAND} ${_nappe_version_args} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake)
+add_custom_target(nappe_version COMMAND ${CMAKE_COMMAND} ${_nappe_version_args} -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+                  BYPRODUCTS ${NAPPE_VERSION_CPP} VERBATIM)
+file(REMOVE ${CMAKE_BINARY_DIR}/generated/version.hpp)  # the header of earlier builds (now solver/version.hpp)
 
 add_library(nappe_warnings INTERFACE)
 target_compile_options(nappe_warnings INTERFACE -Wall -Wextra -Wpedantic)

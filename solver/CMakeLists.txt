@@ -3,8 +3,9 @@
 # or a probe registers itself from its own file (registry.hpp) and no other file names it.
 file(GLOB_RECURSE NAPPE_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER NAPPE_CORE_SOURCES EXCLUDE REGEX "/app/")
-add_library(nappe_core OBJECT ${NAPPE_CORE_SOURCES})
-target_include_directories(nappe_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+add_library(nappe_core OBJECT ${NAPPE_CORE_SOURCES} ${NAPPE_VERSION_CPP})
+add_dependencies(nappe_core nappe_version)
+target_include_directories(nappe_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nappe_core PUBLIC OpenMP::OpenMP_CXX GSL::gsl Eigen3::Eigen fmt::fmt
                       nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus nappe_warnings)
 

@@ -62,3 +62,9 @@ set_tests_properties(map_fast.run PROPERTIES LABELS "fast;study" TIMEOUT 300 FIX
                      ENVIRONMENT "OMP_WAIT_POLICY=passive")
 add_test(NAME map_fast.check COMMAND ${NAPPE_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_map.py ${CMAKE_BINARY_DIR}/map-fast)
 set_tests_properties(map_fast.check PROPERTIES LABELS "fast;study" TIMEOUT 120 FIXTURES_REQUIRED map_fast)
+
+# The commit the binary names is the one it was built from (cmake/version.cmake at every build).
+add_test(NAME harness.version_commit
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/version_commit.sh ${CMAKE_COMMAND} ${CMAKE_SOURCE_DIR}
+                 $<TARGET_FILE:nappe> ${CMAKE_BINARY_DIR}/runs-ctest/version_commit)
+set_tests_properties(harness.version_commit PROPERTIES LABELS "fast;harness" TIMEOUT 60 SKIP_RETURN_CODE 77)
