@@ -3,7 +3,7 @@
 Targets: the checks with profile = "target" (and the invariants, profile = "every") evaluated
 on the run at the case's own spacing and end time (its case.toml's dx and t_end, its own
 scheme), each pass, FAIL or not run; the headline counts these. Coarse checks: the checks
-with profile = "fast" (and the invariants) evaluated on the coarse fast run. The profile is
+with profile = "fast" (and the invariants) evaluated on the fast test's run (fast_run). The profile is
 read from the case file, never inferred from a run's spacing."""
 import math
 
@@ -38,14 +38,20 @@ def target_run(ctx):
 
 
 def fast_run(ctx, target):
-    """The run the coarse checks are read from: the case's scheme at the closest spacing coarser than its
-    own (the fast test's); where the case's own spacing is the fast one (no coarser run), the target run."""
+    """The run the coarse checks are read from: the fast test's. Among the case tests' runs (run
+    folders that no study made, e.g. build/runs-ctest), the case's wall at the closest spacing
+    coarser than its own, the shortest of them (weir_coarse to 0.5 s, not weir_10s at the same
+    spacing); where no case test runs coarser (the tank's fast test runs at the case's own
+    spacing), the target run. Without case-test runs, study runs stand in (the closest coarser
+    spacing); the run column names the run either way."""
     dx, _ = own_configuration(ctx)
     wall = ctx.case_file.get("scheme", {}).get("wall", "hybrid")
-    coarser = [r for r in ctx.runs if r.status == "completed" and dx and r.dx > dx * (1 + 1e-6)
-               and r.scheme("wall") == wall]
+    usable = [r for r in ctx.runs if r.status == "completed" and dx and r.scheme("wall") == wall]
+    tests = [r for r in usable if r.inputs is None]
+    pool = tests if tests else usable
+    coarser = [r for r in pool if r.dx > dx * (1 + 1e-6)]
     if coarser:
-        return min(coarser, key=lambda r: (abs(math.log(r.dx / dx)), -r.summary.get("t_end", 0)))
+        return min(coarser, key=lambda r: (abs(math.log(r.dx / dx)), r.summary.get("t_end", 0)))
     return target
 
 
@@ -125,9 +131,10 @@ def checks_table(rep, sec, contexts, gci_of):
     coarse = {"pass": 0, "fail": 0, "not run": 0}
     rows = check_rows(contexts, ("fast", "every"), lambda ctx: fast_run(ctx, target_run(ctx)), gci_of, coarse)
     rep.text(sec, f"<b>Coarse checks (not targets): {coarse['pass']} pass, {coarse['fail']} fail, {coarse['not run']} "
-                  "not run.</b> The loose bounds (profile \"fast\") and the invariants, evaluated on the coarse fast run "
-                  "(the closest spacing coarser than the case's own; the target run where the fast test runs at the "
-                  "case's own spacing). They catch a broken scheme; they do not say that a target is met.")
+                  "not run.</b> The loose bounds (profile \"fast\") and the invariants, evaluated on the fast test's run "
+                  "(the case test at the closest spacing coarser than the case's own, the shortest there; the target "
+                  "run where the fast test runs at the case's own spacing; a study's run where no case test ran). "
+                  "They catch a broken scheme; they do not say that a target is met.")
     rep.table(sec, rows, widths=widths)
     return targets, coarse
 

@@ -68,3 +68,8 @@ add_test(NAME harness.version_commit
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/version_commit.sh ${CMAKE_COMMAND} ${CMAKE_SOURCE_DIR}
                  $<TARGET_FILE:nappe> ${CMAKE_BINARY_DIR}/runs-ctest/version_commit)
 set_tests_properties(harness.version_commit PROPERTIES LABELS "fast;harness" TIMEOUT 60 SKIP_RETURN_CODE 77)
+
+# The runs the report's summary reads its two lists from: the targets from the case's own dx and
+# t_end, the coarse checks from the fast test's run, not from a study's run nearer the case's dx.
+add_test(NAME report.summary_runs COMMAND ${NAPPE_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_summary_runs.py)
+set_tests_properties(report.summary_runs PROPERTIES LABELS "fast;report" TIMEOUT 60)

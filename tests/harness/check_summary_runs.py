@@ -1,0 +1,54 @@
+#!/usr/bin/env python3
+"""Which run the report's summary page reads each list from (reports/nappe_report/checks.py):
+targets from the run at the case's own dx and t_end; coarse checks from the fast test's run,
+also when a study has runs closer to the case's spacing (issue 15: with the nightly's weir
+study at 1.5 cm, the weir's coarse checks were read from that study run, not from the fast
+test's 2 cm, 0.5 s run; the tank's from H/dx = 15 instead of its fast test at H/dx = 30)."""
+import os
+import sys
+from types import SimpleNamespace
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "reports"))
+from nappe_report import checks  # noqa: E402
+
+
+def run(name, dx, t_end, study=False, wall="hybrid"):
+    return SimpleNamespace(name=name, status="completed", dx=dx, summary={"t_end": t_end},
+                           inputs={"hash": "x"} if study else None, scheme=lambda k, w=wall: w if k == "wall" else "")
+
+
+def ctx(dx, t_end, runs):
+    return SimpleNamespace(case_file={"discretisation": {"dx": dx}, "time": {"t_end": t_end}}, runs=runs)
+
+
+def picked(c):
+    target = checks.target_run(c)
+    fast = checks.fast_run(c, target)
+    return (target.name if target else None), (fast.name if fast else None)
+
+
+failures = []
+
+
+def expect(what, got, want):
+    if got != want:
+        failures.append(f"{what}: got {got}, expected {want}")
+
+
+weir_study = [run(f"study {d}", d, 1.0, study=True) for d in (0.04, 0.02, 0.015, 0.01)]
+weir_tests = [run("weir_coarse", 0.02, 0.5), run("weir_10s", 0.02, 10.0), run("weir_paper", 0.01, 1.0)]
+expect("weir, nightly", picked(ctx(0.01, 1.0, weir_study + weir_tests))[1], "weir_coarse")
+expect("weir, studies only", picked(ctx(0.01, 1.0, weir_study))[1], "study 0.015")
+tank_study = [run(f"study {d}", d, 2.0, study=True) for d in (0.04, 0.02, 0.01, 0.005)]
+tank_tests = [run("hydrostatic_tank_hybrid", 0.02, 2.0), run("hydrostatic_tank_dummy", 0.02, 2.0, wall="dummy")]
+target, fast = picked(ctx(0.02, 2.0, tank_tests + tank_study))
+expect("tank target", target, "hydrostatic_tank_hybrid")
+expect("tank coarse (its fast test runs at the case's own spacing)", fast, "hydrostatic_tank_hybrid")
+expect("front", picked(ctx(0.00365, 0.78, [run("dam_break_front_fast", 0.0073, 0.78),
+                                            run("dam_break_front", 0.00365, 0.78)] +
+                           [run(f"study {d}", d, 0.78, study=True) for d in (0.0146, 0.0073, 0.00365)]))[1],
+       "dam_break_front_fast")
+for f in failures:
+    print("FAIL:", f)
+print("PASS" if not failures else f"{len(failures)} failed")
+sys.exit(1 if failures else 0)
