@@ -55,6 +55,8 @@ def main(argv=None):
     ap.add_argument("--fv-run", default=None, help="a `nappe fv` run folder of the weir: SPH against FV figures")
     ap.add_argument("--fv-run-long", default=None,
                     help="a `nappe fv` weir run to 10 s: against the longest SPH weir run (reservoir pressure at 10 s)")
+    ap.add_argument("--fv-steady-run", default=None,
+                    help="a `nappe fv` run of one steady-weir head: its point on the rating chart")
     a = ap.parse_args(argv)
 
     studies, loose = discover(a.studies, a.runs)
@@ -86,7 +88,7 @@ def main(argv=None):
         sec = rep.section(f"{k}. {getattr(mod, 'TITLE', None) or name} ({name})")
         ctx = CaseContext(rep, sec, name, [r for r in all_runs if r.case_name == name],
                           [s for s in studies if s.case_name == name], a.source, a.reference,
-                          {"fv_run": a.fv_run, "fv_run_long": a.fv_run_long})
+                          {"fv_run": a.fv_run, "fv_run_long": a.fv_run_long, "fv_steady_run": a.fv_steady_run})
         contexts.append(ctx)
         if getattr(mod, "INTRO", None):
             ctx.text(mod.INTRO)

@@ -7,12 +7,14 @@ Every number comes from the runs: cd and both formulas' cd at the measured head 
 (the formulas are coded once, in the solver: solver/probes/measures.cpp), h0(t) from rating.csv,
 the mass balance from summary.json's mass_balance, the steady nappe from nappe_profile_steady.csv
 (solver/probes/steady_nappe_profile.cpp). A rating study is a sweep study of this case over the
-inlet's discharge (boundary[0].q)."""
+inlet's discharge (boundary[0].q). The FV side (--fv-steady-run: a `nappe fv` run of one head, the
+nightly fv.weir_steady_head) has the same metric names in its summary.json."""
 import math
+import os
 
 import numpy as np
 
-from nappe_report.data import read_csv, shown
+from nappe_report.data import Run, read_csv, shown
 from nappe_report.document import NotRun, cm
 
 TITLE = "Steady sharp-crested weir: rating curve (inlet q, sink downstream)"
@@ -36,13 +38,17 @@ def rating_studies(ctx):
 
 
 def head(run):
-    """One head of a rating: the run's steady metrics as a dict (NaN where missing)."""
+    """One head of a rating: the run's steady metrics as a dict (NaN where missing). An FV run
+    keeps steady and t_steady among its metrics, and its balance in volumes."""
     w, h0 = crest_of(run), run.metric("h0")
-    mb = run.summary.get("mass_balance", {}) or {}
+    fv = run.summary.get("method") == "fv-vof"
+    steady = run.metric("steady") == 1 if fv else bool(run.summary.get("steady"))
+    t_steady = run.metric("t_steady") if fv else run.summary.get("t_steady")
+    mb = {"mass_balance_error": run.metric("mass_balance_error", None)} if fv else run.summary.get("mass_balance") or {}
     return {"run": run, "w": w, "h0": h0, "h0_w": h0 / w, "h0_dx": h0 / run.dx, "cd": run.metric("cd"),
             "cd_rehbock": run.metric("cd_rehbock"), "cd_kc": run.metric("cd_kindsvater_carter"),
             "err_r": run.metric("cd_error_rehbock"), "err_kc": run.metric("cd_error_kindsvater_carter"),
-            "steady": bool(run.summary.get("steady")), "t_steady": run.summary.get("t_steady"),
+            "steady": steady, "t_steady": t_steady,
             "t_end": run.summary.get("t_end"), "wall": run.summary.get("wall_seconds"),
             "cpu": run.summary.get("cpu_seconds"), "mass_in": mb.get("mass_in"), "mass_out": mb.get("mass_out"),
             "mass_stored": mb.get("mass_stored"), "mass_lost": mb.get("mass_lost"),
@@ -65,15 +71,16 @@ def num(v, spec=".4g"):
 def build(ctx):
     studies = [(s, heads_of(s)) for s in rating_studies(ctx)]
     studies = [(s, h) for s, h in studies if h]
+    fv = fv_head(ctx)
     if not studies:
         ctx.not_run("rating curve", "no rating study of weir_steady (validation/weir_steady/study_rating*.toml, "
                     "nightly) has been run")
         ctx.not_run("time to steady", "no rating study has been run")
     else:
-        rating_figure(ctx, studies)
+        rating_figure(ctx, studies, fv)
         heads_table(ctx, studies)
         steady_time_figure(ctx, studies)
-    fv_note(ctx)
+    fv_table(ctx, studies, fv)
     shapes = crest_shape_table(ctx)
     mass_balance_table(ctx, studies)
     nappe_figure(ctx, studies, shapes)
@@ -81,12 +88,20 @@ def build(ctx):
              "seconds of each head) and the convergence at the middle head follow in the subsections below.")
 
 
-def rating_figure(ctx, studies):
+def fv_head(ctx):
+    """The FV head (--fv-steady-run) as head() gives it, or None."""
+    folder = ctx.options.get("fv_steady_run")
+    run = Run(folder) if folder and os.path.exists(os.path.join(folder, "summary.json")) else None
+    return head(run) if run and math.isfinite(run.metric("cd")) else None
+
+
+def rating_figure(ctx, studies, fv):
     caption = ("Steady weir: rating curve, cd against h\u2080/w, one series per rating study (" +
                "; ".join(f"{s.name}: h\u2080/\u0394 \u2248 {np.median([h['h0_dx'] for h in hs]):.3g}"
                          for s, hs in studies) +
                "), with Rehbock's and Kindsvater-Carter's cd at each run's measured head (the solver's values, joined "
-               "by lines) and the 2 % band about Rehbock (the target); open symbols: not steady by t_end.")
+               "by lines), the 2 % band about Rehbock (the target) and the FV run of one head (star) where there is "
+               "one; open symbols: not steady by t_end.")
     with ctx.figure("rating", caption, size=(6.6, 3.4)) as fig:
         ax = fig.add_subplot(111)
         every = sorted((h for _, hs in studies for h in hs), key=lambda h: h["h0_w"])
@@ -104,6 +119,9 @@ def rating_figure(ctx, studies):
             if late:
                 ax.plot([h["h0_w"] for h in late], [h["cd"] for h in late], "osD^v"[k % 5], ms=5, mfc="none",
                         color=line.get_color(), label=f"{s.name}: not steady by t_end")
+        if fv:
+            ax.plot([fv["h0_w"]], [fv["cd"]], "k*" if fv["steady"] else "w*", mec="k", ms=9,
+                    label=f"FV (interFoam), \u0394 = {fv['run'].dx:g} m (h\u2080/\u0394 \u2248 {fv['h0_dx']:.2g})")
         ax.set_xlabel("h\u2080 / w")
         ax.set_ylabel("cd")
         ax.legend(fontsize=6)
@@ -161,9 +179,26 @@ def steady_time_figure(ctx, studies):
         ax2.legend(fontsize=5.5)
 
 
-def fv_note(ctx):
-    ctx.not_run("FV (interFoam) head of the steady weir", "`nappe fv` does not write the steady weir's inlet and "
-                "outlet yet (issue 17 item 5): no FV point on the rating chart")
+def fv_table(ctx, studies, fv):
+    """The FV head beside the SPH run of the same head (the nearest h0/w in the finest rating study)."""
+    if not fv:
+        ctx.not_run("FV (interFoam) head of the steady weir", "no `nappe fv` run of a steady-weir head was given "
+                    "(--fv-steady-run; the nightly fv.weir_steady_head writes one)")
+        return
+    rows = [["method", "\u0394 (m)", "h\u2080/w", "h\u2080/\u0394", "h\u2080 (m)", "cd", "cd Rehbock",
+             "error vs Rehbock", "error vs K-C", "steady", "t_steady (s)", "balance", "CPU s"]]
+    twins = [min(studies[0][1], key=lambda h: abs(h["h0_w"] - fv["h0_w"]))] if studies else []
+    for name, h in [("SPH", t) for t in twins] + [("FV (interFoam)", fv)]:
+        rows.append([name, f"{h['run'].dx:g}", num(h["h0_w"], ".3f"), num(h["h0_dx"], ".3g"), num(h["h0"], ".4f"),
+                     num(h["cd"], ".4f"), num(h["cd_rehbock"], ".4f"), pct(h["err_r"]), pct(h["err_kc"]),
+                     "yes" if h["steady"] else "NO", num(h["t_steady"] if h["steady"] else None, ".3g"),
+                     num(h["mb_error"], ".1e"), num(h["cpu"], ".3g")])
+    ctx.text("<b>The same head by finite volumes.</b> `nappe fv` writes the scene for interFoam: a flow-rate inlet "
+             "whose depth follows the level (variableHeightFlowRateInletVelocity, variableHeightFlowRate), the sink "
+             "as an outlet at atmospheric pressure, the same probes, and the same steady rule between segments. "
+             "Its balance is of water volume, closed to the solvers' tolerances rather than to round-off.")
+    ctx.table(rows, widths=[2.4 * cm, 1.1 * cm, 1.1 * cm, 1.1 * cm, 1.2 * cm, 1.2 * cm, 1.3 * cm, 1.5 * cm,
+                            1.5 * cm, 1.1 * cm, 1.3 * cm, 1.2 * cm, 1.1 * cm])
 
 
 def mass_balance_table(ctx, studies):

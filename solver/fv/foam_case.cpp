@@ -24,6 +24,16 @@ std::string dict(const std::string& object, const std::string& body, const std::
   return foam_header("dictionary", object, location) + body;
 }
 
+// The block's walls, and with open boundaries its inlet (the left face) and outlet (no face
+// yet: subsetMesh's first pass gives it the faces towards the outflow cells).
+std::string wall_patches(const Grid& g) {
+  std::string p =
+      fmt::format("    walls        {{ type wall;  faces ( {}(2 6 5 1) (1 5 4 0) ); }}\n", g.inlet ? "" : "(0 4 7 3) ");
+  if (g.inlet) p += "    inlet        { type patch; faces ( (0 4 7 3) ); }\n";
+  if (g.has_outlet()) p += "    outlet       { type patch; faces ( ); }\n";
+  return p;
+}
+
 std::string block_mesh(const Grid& g) {
   const double z = 0.5 * g.dx, x1 = g.x1(), y1 = g.y1();
   return dict("blockMeshDict", fmt::format(R"(convertToMeters 1;
@@ -41,14 +51,13 @@ edges ();
 
 boundary
 (
-    walls        {{ type wall;  faces ( (0 4 7 3) (2 6 5 1) (1 5 4 0) ); }}
-    atmosphere   {{ type patch; faces ( (3 7 6 2) ); }}
+{8}    atmosphere   {{ type patch; faces ( (3 7 6 2) ); }}
     frontAndBack {{ type empty; faces ( (0 3 2 1) (4 5 6 7) ); }}
 );
 
 mergePatchPairs ();
 )",
-                                           g.x0, g.y0, x1, y1, -z, z, g.nx, g.ny));
+                                           g.x0, g.y0, x1, y1, -z, z, g.nx, g.ny, wall_patches(g)));
 }
 
 const char* kSchemes = R"(ddtSchemes      { default Euler; }
@@ -129,6 +138,13 @@ std::string functions(const Grid& g, const Plan& plan, const FoamSettings& s) {
         z.every_step ? "writeControl timeStep; writeInterval 1;"
                      : fmt::format("writeControl adjustableRunTime; writeInterval {:.17g};", s.sample_interval),
         z.operation);
+  for (const auto& [patch, used] : {std::pair{"inlet", g.inlet}, std::pair{"outlet", g.has_outlet()}})
+    if (used)  // the water's volume flux through the patch, every time step (the mass balance)
+      f += fmt::format(
+          "    {0}Flux\n    {{\n        type surfaceFieldValue; libs (\"libfieldFunctionObjects.so\");\n"
+          "        writeControl timeStep; writeInterval 1; writeFields false; log false;\n"
+          "        regionType patch; name {0}; operation sum; fields (alphaPhi0.water);\n    }}\n",
+          patch);
   if (plan.body_fields_until > 0)  // alpha alone, for the connected body of a first_contact probe
     f += fmt::format(
         "    bodyFields\n    {{\n        type writeObjects; libs (\"libutilityFunctionObjects.so\");\n"
@@ -173,17 +189,31 @@ void write_case(const fs::path& dir, const Case& c, const Grid& g, const Plan& p
   put(dir / "constant/turbulenceProperties", dict("turbulenceProperties", "simulationType laminar;\n", "constant"));
 }
 
-void write_fluid_set(const fs::path& dir, const Grid& g) {
-  std::string set;
-  std::size_t n = 0;
-  for (int j = 0; j < g.ny; ++j)
-    for (int i = 0; i < g.nx; ++i)
-      if (g.fluid[g.index(i, j)]) {
-        set += std::to_string(g.index(i, j)) + "\n";
-        ++n;
+std::vector<SubsetPass> subset_passes(const Grid& g) {
+  std::vector<SubsetPass> passes;
+  std::vector<std::size_t> kept;  // lattice index of each cell of the current mesh
+  for (std::size_t k = 0; k < g.fluid.size(); ++k) kept.push_back(k);
+  const auto pass = [&](const std::string& set, const std::string& patch, auto keep) {
+    SubsetPass p{set, patch, {}};
+    std::vector<std::size_t> next;
+    for (std::size_t label = 0; label < kept.size(); ++label)
+      if (keep(kept[label])) {
+        p.cells.push_back(label);
+        next.push_back(kept[label]);
       }
-  put(dir / "constant/polyMesh/sets/fluid",
-      foam_header("cellSet", "fluid", "constant/polyMesh/sets") + fmt::format("{}\n(\n{})\n", n, set));
+    passes.push_back(std::move(p));
+    kept = std::move(next);
+  };
+  if (g.has_outlet()) pass("open", "outlet", [&](std::size_t k) { return !g.outflow[k]; });
+  pass("fluid", "walls", [&](std::size_t k) { return g.fluid[k] != 0; });
+  return passes;
+}
+
+void write_cell_set(const fs::path& dir, const SubsetPass& p) {
+  std::string set;
+  for (std::size_t label : p.cells) set += std::to_string(label) + "\n";
+  put(dir / "constant/polyMesh/sets" / p.set,
+      foam_header("cellSet", p.set, "constant/polyMesh/sets") + fmt::format("{}\n(\n{})\n", p.cells.size(), set));
 }
 
 void write_control_dict(const fs::path& dir, const Grid& g, const Plan& plan, const FoamSettings& s, double start,
@@ -214,28 +244,51 @@ maxDeltaT       {5:.17g};
                               functions(g, plan, s)));
 }
 
-void write_initial_fields(const fs::path& dir, const Grid& g, const std::vector<std::size_t>& cells) {
+namespace {
+
+// One field's boundaryField: the closed box's patches and, where the mesh has them, the open
+// boundaries' (`inlet`, `outlet` entries; empty strings where absent).
+std::string boundary_field(const Grid& g, const std::string& walls, const std::string& atmosphere,
+                           const std::string& inlet, const std::string& outlet) {
+  std::string b = "boundaryField\n{\n    walls        { " + walls + " }\n    atmosphere   { " + atmosphere + " }\n";
+  if (g.inlet) b += "    inlet        { " + inlet + " }\n";
+  if (g.has_outlet()) b += "    outlet       { " + outlet + " }\n";
+  return b + "    frontAndBack { type empty; }\n}\n";
+}
+
+}  // namespace
+
+// The open boundaries as in OpenFOAM's weirOverflow tutorial (interFoam/laminar): at the inlet
+// a flow rate whose velocity profile follows alpha (variableHeightFlowRateInletVelocity) and an
+// alpha that is zero-gradient within [0, 1] (variableHeightFlowRate), so the inflow depth
+// follows the level beside it as the SPH inlet's does; at the outlet the pressure is
+// atmospheric (prghPressure, p = 0: the nappe falls through it at the atmosphere's pressure),
+// water leaves freely and only air may come back in.
+void write_initial_fields(const fs::path& dir, const Case& c, const Grid& g, const std::vector<std::size_t>& cells) {
+  const ProbeSpec* in = inlet_of(c);
+  const double flow_rate = in ? in->get("q") * g.dx : 0.0;  // m^3/s through the slab dx thick
   std::string alpha;
   alpha.reserve(cells.size() * 2);
   for (std::size_t k : cells) alpha += g.water[k] ? "1\n" : "0\n";
   put(dir / "0/alpha.water",
       foam_header("volScalarField", "alpha.water", "0") +
-          fmt::format("dimensions [0 0 0 0 0 0 0];\n\ninternalField nonuniform List<scalar>\n"
-                      "{}\n(\n{});\n\nboundaryField\n{{\n"
-                      "    walls        {{ type zeroGradient; }}\n"
-                      "    atmosphere   {{ type inletOutlet; inletValue uniform 0; value uniform 0; }}\n"
-                      "    frontAndBack {{ type empty; }}\n}}\n",
-                      cells.size(), alpha));
+          fmt::format("dimensions [0 0 0 0 0 0 0];\n\ninternalField nonuniform List<scalar>\n{}\n(\n{});\n\n",
+                      cells.size(), alpha) +
+          boundary_field(g, "type zeroGradient;", "type inletOutlet; inletValue uniform 0; value uniform 0;",
+                         "type variableHeightFlowRate; lowerBound 0; upperBound 1; value uniform 0;",
+                         "type inletOutlet; inletValue uniform 0; value uniform 0;"));
   put(dir / "0/U", foam_header("volVectorField", "U", "0") +
-                       "dimensions [0 1 -1 0 0 0 0];\n\ninternalField uniform (0 0 0);\n\nboundaryField\n{\n"
-                       "    walls        { type noSlip; }\n"
-                       "    atmosphere   { type pressureInletOutletVelocity; value uniform (0 0 0); }\n"
-                       "    frontAndBack { type empty; }\n}\n");
-  put(dir / "0/p_rgh", foam_header("volScalarField", "p_rgh", "0") +
-                           "dimensions [1 -1 -2 0 0 0 0];\n\ninternalField uniform 0;\n\nboundaryField\n{\n"
-                           "    walls        { type fixedFluxPressure; value uniform 0; }\n"
-                           "    atmosphere   { type totalPressure; p0 uniform 0; value uniform 0; }\n"
-                           "    frontAndBack { type empty; }\n}\n");
+                       "dimensions [0 1 -1 0 0 0 0];\n\ninternalField uniform (0 0 0);\n\n" +
+                       boundary_field(g, "type noSlip;", "type pressureInletOutletVelocity; value uniform (0 0 0);",
+                                      fmt::format("type variableHeightFlowRateInletVelocity; flowRate constant "
+                                                  "{:.17g}; alpha alpha.water; value uniform (0 0 0);",
+                                                  flow_rate),
+                                      "type pressureInletOutletVelocity; value uniform (0 0 0);"));
+  put(dir / "0/p_rgh",
+      foam_header("volScalarField", "p_rgh", "0") + "dimensions [1 -1 -2 0 0 0 0];\n\ninternalField uniform 0;\n\n" +
+          boundary_field(
+              g, "type fixedFluxPressure; value uniform 0;", "type totalPressure; p0 uniform 0; value uniform 0;",
+              "type fixedFluxPressure; value uniform 0;", "type prghPressure; p uniform 0; value uniform 0;"));
 }
 
 }  // namespace nappe::fv

@@ -20,6 +20,7 @@
 #include "fv/grid.hpp"
 #include "fv/plan.hpp"
 #include "fv/results.hpp"
+#include "fv/weir_series.hpp"
 #include "io/case_file.hpp"
 #include "io/checked_file.hpp"
 #include "run/output_lock.hpp"
@@ -163,23 +164,35 @@ void warn_unrepresented(const Case& c, const Grid& g, const Plan& plan) {
 }
 
 // The mesh (the lattice's fluid cells), its cell map and the initial fields. 0 or an exit code.
-int mesh_and_initial_fields(const FoamTools& ft, const Grid& g, const Plan& plan, std::vector<std::size_t>& cells) {
+int mesh_and_initial_fields(const FoamTools& ft, const Case& c, const Grid& g, const Plan& plan,
+                            std::vector<std::size_t>& cells) {
   if (!ft.run("blockMesh", "blockMesh")) return ft.fail("blockMesh");
-  write_fluid_set(ft.foam, g);  // after blockMesh, which empties constant/polyMesh
-  if (!ft.run("subsetMesh", "subsetMesh fluid -patch walls -overwrite")) return ft.fail("subsetMesh");
+  for (const auto& pass : subset_passes(g)) {
+    write_cell_set(ft.foam, pass);  // after blockMesh, which empties constant/polyMesh
+    if (!ft.run("subsetMesh", fmt::format("subsetMesh {} -patch {} -overwrite", pass.set, pass.patch)))
+      return ft.fail("subsetMesh");
+  }
   if (!ft.run("checkMesh", "checkMesh")) return ft.fail("checkMesh");
   if (!plan.zones.empty() && !ft.run("topoSet", "topoSet")) return ft.fail("topoSet");
   fs::create_directories(ft.foam / "0");
   if (!ft.run("postProcess", "postProcess -func writeCellCentres -time 0")) return ft.fail("postProcess");
   cells = read_cell_map(ft.foam, g);
-  write_initial_fields(ft.foam, g, cells);
+  write_initial_fields(ft.foam, c, g, cells);
   for (const char* f : {"Cx", "Cy", "Cz"}) fs::remove(ft.foam / "0" / f);
   return 0;
 }
 
+// Whether the weir's samples so far are steady by the case's [steady] rule (never without one).
+bool steady_by(const Case& c, const Grid& g, const Plan& plan, const FoamSettings& s, const fs::path& foam) {
+  if (plan.steady_columns.empty()) return false;
+  double change = NAN;
+  return std::isfinite(weir_steady_time(c, plan, weir_samples(c, g, plan, s, foam, read_flows(g, foam)), change));
+}
+
 // interFoam from one field time to the next (each segment writes its fields), decomposed over
-// np ranks when np > 1. 0 or an exit code; a failed segment sets info's status and diagnosis.
-int run_segments(const FoamTools& ft, const Grid& g, const Plan& plan, const FoamSettings& s, int np,
+// np ranks when np > 1, until the flow is steady where the case says how to tell. 0 or an exit
+// code; a failed segment sets info's status and diagnosis.
+int run_segments(const FoamTools& ft, const Case& c, const Grid& g, const Plan& plan, const FoamSettings& s, int np,
                  std::chrono::steady_clock::time_point t_start, RunInfo& info) {
   const bool par = np > 1;
   if (par && !ft.run("decomposePar", "decomposePar -force")) return ft.fail("decomposePar");
@@ -200,6 +213,10 @@ int run_segments(const FoamTools& ft, const Grid& g, const Plan& plan, const Foa
     ft.say(fmt::format("t = {:g} s ({}/{}), {} steps, {:.1f} s wall", t_next, k + 1, plan.field_times.size(),
                        count_steps(ft.foam / "log.interFoam"), wall));
     t_prev = t_next;
+    if (steady_by(c, g, plan, s, ft.foam)) {
+      ft.say(fmt::format("steady by t = {:g} s: stopped", t_next));
+      break;
+    }
   }
   if (par && !ft.run("reconstructPar", "reconstructPar")) return ft.fail("reconstructPar");
   return 0;
@@ -245,12 +262,12 @@ int run_fv(const Case& c, const FvOptions& opt) {
   ft.say(fmt::format("{} x {} lattice of {:g} m, {} cells in the mesh, OpenFOAM {} in {}", g.nx, g.ny, g.dx,
                      g.fluid_cells(), info.openfoam_version, foam.string()));
   std::vector<std::size_t> cells;
-  if (const int rc = mesh_and_initial_fields(ft, g, plan, cells)) return rc;
+  if (const int rc = mesh_and_initial_fields(ft, c, g, plan, cells)) return rc;
   if (opt.mesh_only) {
     ft.say("mesh and initial fields written (--mesh-only)");
     return 0;
   }
-  if (const int rc = run_segments(ft, g, plan, s, opt.np, t_start, info)) return rc;
+  if (const int rc = run_segments(ft, c, g, plan, s, opt.np, t_start, info)) return rc;
   info.steps = count_steps(foam / "log.interFoam");
   info.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   info.cpu_seconds = children_cpu_seconds() - cpu0;

@@ -1,10 +1,12 @@
 #pragma once
 // `nappe fv`: the case's scene in OpenFOAM's interFoam (VOF), measured like the SPH run.
 // Pipeline in the run folder's openfoam/ subfolder:
-//   blockMesh -> subsetMesh (drop the solid cells; exposed faces -> patch walls) -> checkMesh
+//   blockMesh -> [subsetMesh: drop a sink's or outlet's cells; exposed faces -> patch outlet]
+//   -> subsetMesh (drop the solid cells; exposed faces -> patch walls) -> checkMesh
 //   -> topoSet (measurement zones) -> postProcess writeCellCentres (maps OpenFOAM's cells to
 //   the lattice) -> initial fields -> [decomposePar] -> interFoam, in segments that end at
-//   each time whose whole field is needed (snapshots, profiles, t_end) -> [reconstructPar]
+//   each time whose whole field is needed (snapshots, profiles, t_end) and, with [steady],
+//   every window, stopping at the first steady one -> [reconstructPar]
 // then the run folder gets summary.json (the SPH's weir metric names, plus the cost: cells,
 // steps, wall and CPU seconds), rating.csv, rehbock_curve.csv, nappe_profile(s).csv, free_surface.csv
 // (the alpha = 0.5 contour at each field time), reservoir_pressure.csv and fv_probes.csv.

@@ -28,6 +28,8 @@ int Grid::row(double y) const { return std::clamp(int(std::floor((y - y0) / dx))
 
 std::size_t Grid::fluid_cells() const { return std::size_t(std::count(fluid.begin(), fluid.end(), 1)); }
 
+bool Grid::has_outlet() const { return std::find(outflow.begin(), outflow.end(), 1) != outflow.end(); }
+
 namespace {
 
 // The bounding box [x0, y0, x1, y1] of some polygons.
@@ -42,9 +44,32 @@ template <class Items, class ShapeOf> std::array<double, 4> bounds_of(const Item
   return b;
 }
 
+}  // namespace
+
+const ProbeSpec* inlet_of(const Case& c) {
+  const ProbeSpec* in = nullptr;
+  for (std::size_t k = 0; k < c.boundaries.size(); ++k) {
+    const ProbeSpec& b = c.boundaries[k];
+    if (b.type != "inlet") continue;
+    if (in)
+      throw CaseError(
+          fmt::format("{}: key 'boundary[{}]': nappe fv writes one inlet; this case has more", c.source_path, k));
+    if (b.get_str("mode") != "discharge")
+      throw CaseError(
+          fmt::format("{}: key 'boundary[{}].mode': nappe fv writes an inlet of prescribed discharge "
+                      "only; found \"{}\", allowed: discharge",
+                      c.source_path, k, b.get_str("mode")));
+    in = &b;
+  }
+  return in;
+}
+
+namespace {
+
 // The box the mesh covers: the case's domain (automatic: as the SPH scene, the bounding box of
 // everything plus 10 %), inside the solids' bounding box but for its top, which is `top` if
-// given.
+// given. With open boundaries the solids bound only the bottom (the channel is open at both
+// ends), and an inlet's line x1 is the left side.
 std::array<double, 4> mesh_box(const Case& c, double top) {
   std::array<double, 4> box{c.domain[0], c.domain[1], c.domain[2], c.domain[3]};
   const auto solid_shape = [](const SolidRegion& s) -> const Polygon& { return s.shape; };
@@ -58,10 +83,22 @@ std::array<double, 4> mesh_box(const Case& c, double top) {
   }
   if (!c.solids.empty()) {
     const auto b = bounds_of(c.solids, solid_shape);
-    box = {std::max(box[0], b[0]), std::max(box[1], b[1]), std::min(box[2], b[2]), box[3]};
+    box[1] = std::max(box[1], b[1]);
+    if (c.boundaries.empty()) box = {std::max(box[0], b[0]), box[1], std::min(box[2], b[2]), box[3]};
   }
+  if (const ProbeSpec* in = inlet_of(c)) box[0] = std::max(box[0], in->get_vec("rect")[2]);
   if (std::isfinite(top)) box[3] = top;
   return box;
+}
+
+// Whether the cell centre (x, y) lies in a sink's or an outlet's region.
+bool in_outflow(const Case& c, double x, double y) {
+  for (const auto& b : c.boundaries) {
+    if (b.type == "inlet") continue;
+    const auto r = b.get_vec("rect");
+    if (x >= r[0] && x < r[2] && y >= r[1] && y < r[3]) return true;
+  }
+  return false;
 }
 
 // The cells reached from the top row through open cells (4-neighbours): the fluid the mesh holds.
@@ -112,11 +149,17 @@ Grid make_grid(const Case& c, double dx, double top) {
   const std::size_t n = std::size_t(g.nx) * std::size_t(g.ny);
   std::vector<char> open(n, 1);
   g.water.assign(n, 0);
+  g.outflow.assign(n, 0);
+  g.inlet = inlet_of(c) != nullptr;
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
       const double x = g.xc(i), y = g.yc(j);
       for (const auto& s : c.solids)
         if (inside(s.shape, x, y, dx)) open[g.index(i, j)] = 0;
+      if (open[g.index(i, j)] && in_outflow(c, x, y)) {
+        open[g.index(i, j)] = 0;
+        g.outflow[g.index(i, j)] = 1;
+      }
       if (!open[g.index(i, j)]) continue;
       for (const auto& w : c.water) {
         const bool in = w.is_circle ? std::hypot(x - w.cx, y - w.cy) < w.radius : inside(w.shape, x, y, dx);

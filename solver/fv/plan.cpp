@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
+#include "io/case_file.hpp"
+
 namespace nappe::fv {
 
 namespace {
@@ -13,6 +17,26 @@ Column column_at(const Grid& g, const std::string& name, double x, double y_abov
   for (int j = 0; j < g.ny; ++j)
     if (g.is_fluid(col.i, j) && g.yc(j) > y_above) col.rows.push_back(j);
   return col;
+}
+
+// [steady]'s metrics ("<weir probe>.<column>") as the weir columns the FV side samples.
+std::vector<std::string> steady_columns(const Case& c, const Plan& p) {
+  static const std::vector<std::string> allowed{"q_section", "h0_gauge", "q_volume", "h0_volume", "q_rehbock"};
+  std::vector<std::string> cols;
+  for (const auto& m : c.steady.metrics) {
+    const auto dot = m.find('.');
+    const std::string probe = m.substr(0, dot), col = dot == std::string::npos ? "" : m.substr(dot + 1);
+    if (!p.has_weir || probe != p.weir.name || std::find(allowed.begin(), allowed.end(), col) == allowed.end())
+      throw CaseError(
+          fmt::format("{}: key 'steady.metrics': \"{}\" has no FV counterpart; nappe fv watches the "
+                      "weir_rating probe's columns: {}",
+                      c.source_path, m,
+                      p.has_weir ? p.weir.name + ".{q_section, h0_gauge, q_volume, "
+                                                 "h0_volume, q_rehbock}"
+                                 : "(this case has no weir_rating probe)"));
+    cols.push_back(col);
+  }
+  return cols;
 }
 
 }  // namespace
@@ -50,6 +74,7 @@ Plan make_plan(const Case& c, const Grid& g, double t_end) {
       p.columns.push_back(column_at(g, "wall", w.wall_x + 1.5 * g.dx, -big));
       p.zones.push_back({"downstream", w.plate_x, -big, big, big, "volIntegrate", false});
       p.zones.push_back({"reservoir", w.res0, -big, w.res1, big, "volIntegrate", false});
+      if (g.inlet || g.has_outlet()) p.zones.push_back({"stored", -big, -big, big, big, "volIntegrate", true});
     } else if (pr.type == "first_contact") {
       const auto r = pr.get_vec("region");
       if (r.size() != 4) continue;
@@ -81,6 +106,10 @@ Plan make_plan(const Case& c, const Grid& g, double t_end) {
     }
   }
   std::vector<double> t = c.snapshot_times;
+  if (!c.steady.metrics.empty()) {
+    p.steady_columns = steady_columns(c, p);
+    for (double ts = 2 * c.steady.window; ts < t_end; ts += c.steady.window) t.push_back(ts);
+  }
   t.insert(t.end(), p.profile_times.begin(), p.profile_times.end());
   t.push_back(t_end);
   std::sort(t.begin(), t.end());

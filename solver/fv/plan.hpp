@@ -9,7 +9,9 @@
 //                   body ("point"/"largest"), also alpha.water every contact_interval up to
 //                   `until`, in which the connected alpha >= 0.5 region holding the point (or
 //                   the largest) must reach the band;
-//   jet_profile  -> the times at which whole fields are written (profile and contour).
+//   jet_profile  -> the times at which whole fields are written (profile and contour);
+//   [steady]     -> the weir columns it watches, and field times every window (the segments
+//                   after which the run looks whether the flow is steady).
 // Probe types without an FV counterpart are listed in `skipped`.
 #include <string>
 #include <vector>
@@ -57,9 +59,13 @@ struct Plan {
   double profile_x0 = 0, profile_x1 = 0;
   std::vector<double> field_times;   // times at which whole fields are written (sorted, <= t_end)
   std::vector<std::string> skipped;  // probe types with no FV counterpart
+  // [steady]: its metrics as weir columns (q_section, h0_gauge, q_volume, h0_volume, q_rehbock);
+  // the run goes in segments of one window from 2 windows on, and stops at the first steady one.
+  std::vector<std::string> steady_columns;
   const Column* column(const std::string& name) const;
 };
 
+// Throws CaseError for a [steady] metric that is not a weir_rating column the FV side samples.
 Plan make_plan(const Case& c, const Grid& g, double t_end);
 
 }  // namespace nappe::fv

@@ -20,6 +20,7 @@
 
 #include "fv/foam_io.hpp"
 #include "fv/measure.hpp"
+#include "fv/weir_series.hpp"
 #include "io/checked_file.hpp"
 #include "probes/measures.hpp"
 #include "version.hpp"
@@ -31,42 +32,6 @@ namespace nappe::fv {
 namespace {
 
 using Metrics = std::map<std::string, double>;
-
-// One weir sample (one line of rating.csv and fv_probes.csv).
-struct Sample {
-  double t, q, h0, h0v, qr, qv, vol, p_err;
-};
-
-// Samples of the columns probe at each time: the column's alpha, u, p in plan order.
-struct ColumnData {
-  std::vector<double> y, alpha, u, p;
-};
-
-ColumnData column_at(const Grid& g, const Plan& plan, const std::string& name, const std::vector<double>& alpha,
-                     const std::vector<double>& U, const std::vector<double>& p) {
-  ColumnData d;
-  std::size_t k = 0;
-  for (const auto& c : plan.columns) {
-    if (c.name == name) {
-      for (std::size_t r = 0; r < c.rows.size(); ++r, ++k) {
-        d.y.push_back(g.yc(c.rows[r]));
-        d.alpha.push_back(k < alpha.size() ? alpha[k] : NAN);
-        d.u.push_back(3 * k < U.size() ? U[3 * k] : NAN);
-        d.p.push_back(k < p.size() ? p[k] : NAN);
-      }
-      return d;
-    }
-    k += c.rows.size();
-  }
-  return d;
-}
-
-// Value of a series at time t (the sample within half an interval), NaN when none.
-double value_at(const Series& s, double t, double tol) {
-  for (std::size_t i = 0; i < s.t.size(); ++i)
-    if (std::abs(s.t[i] - t) <= tol && !s.rows[i].empty()) return s.rows[i].back();
-  return NAN;
-}
 
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
@@ -139,30 +104,6 @@ std::vector<std::size_t> read_cell_map(const fs::path& foam_dir, const Grid& g) 
 
 namespace {
 
-// The weir at t = 0, from the initial field (function objects first sample after the first step).
-Sample initial_weir_sample(const Grid& g, const Plan& plan, double gr) {
-  const WeirPlan& w = plan.weir;
-  Lattice a0(g.water.begin(), g.water.end());
-  std::vector<double> gy, ga;
-  for (int j : plan.column("gauge")->rows) {
-    gy.push_back(g.yc(j));
-    ga.push_back(a0[g.index(plan.column("gauge")->i, j)]);
-  }
-  Sample z{};
-  z.h0 = level(gy, ga, g.dx) - w.crest;
-  z.qr = rehbock_discharge(z.h0, w.crest, gr);
-  z.vol = water_volume(g, a0, w.plate_x, INFINITY);
-  z.h0v = water_volume(g, a0, w.res0, w.res1) / (w.res1 - w.res0) - w.crest;
-  z.qv = z.p_err = NAN;
-  return z;
-}
-
-// The reservoir's pressure column at the last sample.
-struct WallColumn {
-  std::vector<double> y, p;
-  double eta = NAN;
-};
-
 // The weir's files: rating.csv, fv_probes.csv, rehbock_curve.csv, and the reservoir's wall
 // pressure against hydrostatic at the last sample (reservoir_pressure.csv).
 void write_weir_files(const Case& c, const Grid& g, const WeirPlan& w, const FoamSettings& s,
@@ -194,46 +135,31 @@ void write_weir_files(const Case& c, const Grid& g, const WeirPlan& w, const Foa
   rp.close();
 }
 
-// The weir: columns and volumes every sample interval, their metrics and files. Returns the
-// time of the last sample (0 without one).
+// The weir: columns and volumes every sample interval, their metrics and files; with [steady],
+// the metrics of the window that ends when the flow became steady (the SPH run stops there);
+// with open boundaries, the mass balance. Returns the time of the last sample (0 without one).
 double weir_results(const Case& c, const Grid& g, const Plan& plan, const FoamSettings& s, const fs::path& foam_dir,
                     const fs::path& out, Metrics& m) {
   const WeirPlan& w = plan.weir;
-  const double gr = c.gravity, top = g.y1(), half = 0.5 * s.sample_interval;
-  const Series sa = read_series(foam_dir, "columns", "alpha.water"), sU = read_series(foam_dir, "columns", "U"),
-               sp = read_series(foam_dir, "columns", "p");
-  const Series vd = read_series(foam_dir, "downstream", "volFieldValue.dat"),
-               vr = read_series(foam_dir, "reservoir", "volFieldValue.dat");
-  std::vector<Sample> samples{initial_weir_sample(g, plan, gr)};
+  const Flows flows = read_flows(g, foam_dir);
   WallColumn wall;
-  for (std::size_t n = 0; n < sa.t.size(); ++n) {
-    const double t = sa.t[n];
-    const std::vector<double> empty;
-    const auto& U = n < sU.t.size() ? sU.rows[n] : empty;
-    const auto& P = n < sp.t.size() ? sp.rows[n] : empty;
-    const ColumnData sec = column_at(g, plan, "section", sa.rows[n], U, P);
-    const ColumnData gau = column_at(g, plan, "gauge", sa.rows[n], U, P);
-    const ColumnData wal = column_at(g, plan, "wall", sa.rows[n], U, P);
-    Sample smp{};
-    smp.t = t;
-    smp.q = discharge(sec.alpha, sec.u, g.dx);
-    smp.h0 = level(gau.y, gau.alpha, g.dx) - w.crest;
-    smp.qr = rehbock_discharge(smp.h0, w.crest, gr);
-    smp.vol = value_at(vd, t, half) / g.dx;  // volIntegrate over a slab dx thick -> per unit width
-    smp.h0v = value_at(vr, t, half) / g.dx / (w.res1 - w.res0) - w.crest;
-    smp.qv = (smp.vol - samples.back().vol) / (t - samples.back().t);
-    const double eta = level(wal.y, wal.alpha, g.dx);
-    smp.p_err = pressure_error(wal.y, wal.p, eta, w.floor, top, c.rho0, s.rho_air, gr, g.dx);
-    samples.push_back(smp);
-    wall = {wal.y, wal.p, eta};
+  std::vector<Sample> samples = weir_samples(c, g, plan, s, foam_dir, flows, &wall);
+  double t1 = samples.back().t, change = NAN;
+  if (!plan.steady_columns.empty()) {
+    const double t_steady = weir_steady_time(c, plan, samples, change);
+    m["steady"] = std::isfinite(t_steady) ? 1.0 : 0.0;
+    m["t_steady"] = t_steady;
+    m["steady_change"] = change;
+    if (std::isfinite(t_steady)) t1 = t_steady;
   }
-  const double t_last = samples.back().t;
   std::vector<WeirSample> window;
-  for (const auto& x : samples) window.push_back({x.t, x.q, x.h0, x.h0v, x.vol, 0.0});
-  weir_window_metrics(window, t_last, w.window, w.crest, gr, w.has_q_reference ? &w.q_reference : nullptr, m);
+  for (const auto& x : samples)
+    if (x.t <= t1 + 1e-9) window.push_back({x.t, x.q, x.h0, x.h0v, x.vol, x.vout});
+  weir_window_metrics(window, t1, w.window, w.crest, c.gravity, w.has_q_reference ? &w.q_reference : nullptr, m);
   m["reservoir_pressure_error"] = samples.back().p_err;
-  write_weir_files(c, g, w, s, samples, wall, t_last, out);
-  return t_last;
+  for (const auto& [k, v] : mass_balance(flows)) m[k] = v;
+  write_weir_files(c, g, w, s, samples, wall, samples.back().t, out);
+  return samples.back().t;
 }
 
 // First contact: max alpha over the band, every time step; with a body, from alpha.water.

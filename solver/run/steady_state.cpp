@@ -35,21 +35,22 @@ void SteadyMonitor::sample(const ProbeContext& ctx, std::vector<double>& row) {
   if (ctx.t >= spec_.min_time && last_change_ < spec_.tolerance) t_steady_ = ctx.t;
 }
 
-// Windows (t - 2W, t - W] and (t - W, t] of the samples up to `last`; needs t >= 2W and a sample
-// in each. A metric that is not finite in a window is not steady.
-double SteadyMonitor::change_at(std::size_t last) const {
-  const double t = t_[last], W = spec_.window, eps = 1e-9 * std::max(1.0, t);
-  if (t < 2 * W - eps) return NAN;
+double SteadyMonitor::change_at(std::size_t last) const { return window_mean_change(t_, values_, last, spec_.window); }
+
+double window_mean_change(const std::vector<double>& t, const std::vector<std::vector<double>>& values,
+                          std::size_t last, double window) {
+  const double tl = t[last], W = window, eps = 1e-9 * std::max(1.0, tl);
+  if (tl < 2 * W - eps) return NAN;
   double worst = 0;
-  for (std::size_t m = 0; m < columns_.size(); ++m) {
+  for (std::size_t m = 0; m < values[last].size(); ++m) {
     double sa = 0, sb = 0;
     int na = 0, nb = 0;
     for (std::size_t k = 0; k <= last; ++k) {
-      if (t_[k] > t - W + eps) {
-        sb += values_[k][m];
+      if (t[k] > tl - W + eps) {
+        sb += values[k][m];
         ++nb;
-      } else if (t_[k] > t - 2 * W + eps) {
-        sa += values_[k][m];
+      } else if (t[k] > tl - 2 * W + eps) {
+        sa += values[k][m];
         ++na;
       }
     }
@@ -60,6 +61,20 @@ double SteadyMonitor::change_at(std::size_t last) const {
     worst = std::max(worst, change);
   }
   return worst;
+}
+
+double steady_time(const SteadySpec& spec, const std::vector<double>& t, const std::vector<std::vector<double>>& values,
+                   double* last_change) {
+  double change = NAN;
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    change = window_mean_change(t, values, k, spec.window);
+    if (t[k] >= spec.min_time && change < spec.tolerance) {
+      if (last_change) *last_change = change;
+      return t[k];
+    }
+  }
+  if (last_change) *last_change = change;
+  return NAN;
 }
 
 void SteadyMonitor::finish(const ProbeContext&, Metrics& m) {

@@ -25,7 +25,7 @@ class SteadyMonitor final : public Probe {
   double t_steady() const { return t_steady_; }
 
  private:
-  // The largest relative change of a window mean at the last sample (NaN before two windows).
+  // The largest relative change of a window mean at sample `last` (window_mean_change).
   double change_at(std::size_t last) const;
 
   SteadySpec spec_;
@@ -34,5 +34,17 @@ class SteadyMonitor final : public Probe {
   std::vector<std::vector<double>> values_;  // per sample, the metrics' values
   double t_steady_ = -1, last_change_ = NAN;
 };
+
+// The largest relative change, over the metrics, between the window means over
+// (t - 2W, t - W] and (t - W, t] with t = t[last] (values[k]: sample k's metrics); NaN before
+// t = 2W, where a window holds no sample, or where a mean is not finite.
+double window_mean_change(const std::vector<double>& t, const std::vector<std::vector<double>>& values,
+                          std::size_t last, double window);
+
+// The first sample time at which the series are steady by `spec` (as SteadyMonitor decides
+// while a run goes), NaN if none; last_change (if given): the change there, or at the last
+// sample when none is steady. For series recorded whole (the FV side).
+double steady_time(const SteadySpec& spec, const std::vector<double>& t, const std::vector<std::vector<double>>& values,
+                   double* last_change = nullptr);
 
 }  // namespace nappe

@@ -195,7 +195,10 @@ TEST(FvFoamCase, WritesTheDictionaries) {
   FoamSettings s;
   s.max_co = 0.4;
   write_case(d, c, g, p, s);
-  write_fluid_set(d, g);
+  const auto passes = subset_passes(g);
+  ASSERT_EQ(passes.size(), 1u);  // no open boundary: one pass, the fluid cells -> walls
+  EXPECT_EQ(passes[0].patch, "walls");
+  write_cell_set(d, passes[0]);
   for (const char* f :
        {"system/blockMeshDict", "system/controlDict", "system/fvSchemes", "system/fvSolution", "system/topoSetDict",
         "system/decomposeParDict", "constant/g", "constant/hRef", "constant/transportProperties",

@@ -36,3 +36,15 @@ add_test(NAME fv.compare
                  ${CMAKE_BINARY_DIR}/runs-ctest/fv_weir_pipeline ${CMAKE_BINARY_DIR}/runs-ctest/fv_compare)
 set_tests_properties(fv.compare PROPERTIES LABELS "fast;fv" TIMEOUT 120 SKIP_RETURN_CODE 77
                      FIXTURES_REQUIRED fv_weir_run)
+
+# The steady weir's FV side: the coarse pipeline (2 cm, ~20 s) in the fast suite, and the rating
+# study's middle head (h0/w = 0.5, dx = 7.5 mm, h0/dx = 20; about 20-30 CPU-minutes) nightly.
+add_test(NAME fv.weir_steady_pipeline
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/weir_steady_pipeline.sh $<TARGET_FILE:nappe>
+                 ${CMAKE_BINARY_DIR}/runs-ctest/fv_weir_steady_pipeline ${NAPPE_PYTHON})
+set_tests_properties(fv.weir_steady_pipeline PROPERTIES LABELS "fast;fv" TIMEOUT 300 SKIP_RETURN_CODE 77)
+add_test(NAME fv.weir_steady_head
+         COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/weir_steady_head.sh $<TARGET_FILE:nappe>
+                 ${CMAKE_BINARY_DIR}/runs-ctest/fv_weir_steady_head ${NAPPE_PYTHON}
+                 ${CMAKE_SOURCE_DIR}/validation/weir_steady/study_rating.toml "h0/w = 0.5")
+set_tests_properties(fv.weir_steady_head PROPERTIES LABELS "nightly;fv" TIMEOUT 5400 SKIP_RETURN_CODE 77)
