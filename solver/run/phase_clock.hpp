@@ -7,6 +7,12 @@
 // exclusive and add up to the time loop's. A PhaseScope switches to its phase
 // and back to the one it interrupted (the pair loop inside the integrator's
 // step is the pair loop's, not the integrator's).
+// Cost: a switch reads the thread's CPU clock, a system call (CLOCK_THREAD_CPUTIME_ID has
+// no vDSO path): 0.22-0.24 us measured here against 0.02 us for steady_clock; an RK4 step
+// switches about 35 times (per stage: list test, wall pressure, pair loop; then the step's
+// own phases), so ~8 us a step: 0.06 % of a weir step at 1 cm (13 ms), 1-2 % of a
+// 1000-particle step (~0.5 ms). Kept, because the per-phase CPU time is what tells a phase's cost from
+// a loaded machine's waits (bench/README.md).
 #include <array>
 #include <chrono>
 #include <ctime>

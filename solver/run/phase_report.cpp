@@ -49,17 +49,17 @@ PhaseReport::PhaseReport(double t_start, double t_end, std::uint64_t evaluations
 }
 
 PhaseReport::Mark PhaseReport::mark(double t, std::uint64_t evaluations, std::uint64_t pairs, const Particles &ps,
-                                    const NeighbourGrid *grid) {
+                                    const NeighbourGrid &grid) {
   const PhaseSeconds wall = phase_clock().read();
   return Mark{t,           wall,  phase_clock().thread_cpu(), cpu_now(),
-              evaluations, pairs, ps.count(Kind::fluid),      grid ? list_make_up(ps, *grid) : ListMakeUp{}};
+              evaluations, pairs, ps.count(Kind::fluid),      list_make_up(ps, grid)};
 }
 
 void PhaseReport::after_step(double t, std::uint64_t evaluations, std::uint64_t pairs, const Particles &ps,
                              const NeighbourGrid &grid) {
   const auto reached = [&](double edge) { return begin_.t < edge && t >= edge * (1 - 1e-12); };
-  if (!at_start_end_ && reached(start_end_)) at_start_end_ = mark(t, evaluations, pairs, ps, &grid);
-  if (!at_end_start_ && reached(end_start_)) at_end_start_ = mark(t, evaluations, pairs, ps, &grid);
+  if (!at_start_end_ && reached(start_end_)) at_start_end_ = mark(t, evaluations, pairs, ps, grid);
+  if (!at_end_start_ && reached(end_start_)) at_end_start_ = mark(t, evaluations, pairs, ps, grid);
 }
 
 nlohmann::json PhaseReport::window(const Mark &a, const Mark &b) {
@@ -80,7 +80,7 @@ nlohmann::json PhaseReport::window(const Mark &a, const Mark &b) {
 
 nlohmann::json PhaseReport::to_json(double t, std::uint64_t evaluations, std::uint64_t pairs, const Particles &ps,
                                     const NeighbourGrid &grid) {
-  const Mark last = mark(t, evaluations, pairs, ps, &grid);
+  const Mark last = mark(t, evaluations, pairs, ps, grid);
   const PhaseSeconds all = last.phases - begin_.phases;
   nlohmann::json j{{"seconds", by_phase(all, false)},
                    {"share", by_phase(all, true)},

@@ -47,7 +47,7 @@ class PhaseReport {
     std::size_t fluid = 0;
     ListMakeUp lists;
   };
-  Mark mark(double t, std::uint64_t evaluations, std::uint64_t pairs, const Particles& ps, const NeighbourGrid* grid);
+  Mark mark(double t, std::uint64_t evaluations, std::uint64_t pairs, const Particles& ps, const NeighbourGrid& grid);
   static nlohmann::json window(const Mark& a, const Mark& b);
   double start_end_,
       end_start_;  // the first window ends, the last begins (simulated seconds)

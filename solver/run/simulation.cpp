@@ -613,6 +613,9 @@ RunOutcome Run::finish() {
   if (!boundaries_.empty()) {
     r.mass_balance = mass_balance();
     r.metrics["mass_balance_error"] = r.mass_balance["mass_balance_error"];
+    // Open: the fluid's mass changes by what the boundaries book; what the scheme made or lost
+    // beyond that is the balance's error (a closed system's mass_error means the same).
+    r.metrics["mass_error"] = r.metrics["mass_balance_error"];
   }
   if (!c_.steady.metrics.empty()) {
     r.steady = steady_->reached() ? 1 : 0;

@@ -14,6 +14,7 @@ OutcomeMonitor::OutcomeMonitor(const Case& c) : Probe(ProbeSpec{"outcome", "outc
   e_ref_ = 0.5 * u * u;
   p_ref_ = c.rho0 * e_ref_;
   dx_ = c.dx;
+  closed_ = c.boundaries.empty();
 }
 
 void OutcomeMonitor::see(Outcome o, double t, const Particles& ps, std::size_t i, double value) {
@@ -46,6 +47,11 @@ void OutcomeMonitor::sample(const ProbeContext& ctx, std::vector<double>&) {
   pairing_max_ = std::max(pairing_max_, pairs.share);
   if (pairs.share > limits_.pairing_share) see(Outcome::clumped, ctx.t, ps, pairs.closest, pairs.share);
 
+  if (closed_) watch_energy(ctx);
+}
+
+void OutcomeMonitor::watch_energy(const ProbeContext& ctx) {
+  const Particles& ps = ctx.ps;
   const double e = specific_mechanical_energy(ps, ctx.c.gravity);
   if (!have_e0_) {
     have_e0_ = true;
@@ -91,7 +97,7 @@ Outcome OutcomeMonitor::verdict() const {
 void OutcomeMonitor::finish(const ProbeContext&, Metrics& m) {
   m["outcome_noise_max"] = noise_max_;
   m["outcome_pairing_share_max"] = pairing_max_;
-  m["outcome_energy_growth_max"] = energy_growth_max_;
+  m["outcome_energy_growth_max"] = closed_ ? energy_growth_max_ : NAN;  // not watched with open boundaries
 }
 
 nlohmann::json OutcomeMonitor::to_json() const {
@@ -104,20 +110,22 @@ nlohmann::json OutcomeMonitor::to_json() const {
         s.seen ? json{{"t", s.t}, {"x", num(s.x)}, {"y", num(s.y)}, {"particle", s.particle}, {"value", s.value}}
                : json(nullptr);
   }
-  return {
-      {"verdict", std::string(name_of(verdict()))},
-      {"severity_order", "blew_up, leaked, penetrated, lost, energy_growth, clumped, noisy"},
-      {"first_seen", seen},
-      {"thresholds",
-       {{"noise_level", limits_.noise_level},
-        {"noise_reference_pa", p_ref_},
-        {"pairing_distance", limits_.pairing_distance},
-        {"pairing_share", limits_.pairing_share},
-        {"energy_growth", limits_.energy_growth},
-        {"energy_reference_j_per_kg", e_ref_},
-        {"leak_far_side_dot", LeakTracker::kFarSide}}},
-      {"levels",
-       {{"noise_max", noise_max_}, {"pairing_share_max", pairing_max_}, {"energy_growth_max", energy_growth_max_}}}};
+  return {{"verdict", std::string(name_of(verdict()))},
+          {"severity_order", "blew_up, leaked, penetrated, lost, energy_growth, clumped, noisy"},
+          {"first_seen", seen},
+          {"thresholds",
+           {{"noise_level", limits_.noise_level},
+            {"noise_reference_pa", p_ref_},
+            {"pairing_distance", limits_.pairing_distance},
+            {"pairing_share", limits_.pairing_share},
+            {"energy_growth", limits_.energy_growth},
+            {"energy_growth_watched", closed_},
+            {"energy_reference_j_per_kg", e_ref_},
+            {"leak_far_side_dot", LeakTracker::kFarSide}}},
+          {"levels",
+           {{"noise_max", noise_max_},
+            {"pairing_share_max", pairing_max_},
+            {"energy_growth_max", num(closed_ ? energy_growth_max_ : NAN)}}}};
 }
 
 std::vector<double> OutcomeMonitor::save_state() const {

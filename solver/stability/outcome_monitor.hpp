@@ -42,8 +42,13 @@ class OutcomeMonitor final : public Probe {
  private:
   static std::size_t index(Outcome o) { return static_cast<std::size_t>(o); }
   void see(Outcome o, double t, const Particles& ps, std::size_t i, double value);
+  // energy_growth: the fluid's specific mechanical energy above its start (energy_growth.hpp).
+  void watch_energy(const ProbeContext& ctx);
 
   OutcomeThresholds limits_;
+  // With open boundaries the fluid is not a closed system (an inlet brings energy in, a sink
+  // takes the fallen water out), so energy_growth says nothing about the scheme: not watched.
+  bool closed_ = true;
   double p_ref_ = 1, e_ref_ = 1, dx_ = 1;
   std::array<Sighting, 8> seen_{};  // by Outcome (stable unused)
   bool have_e0_ = false;

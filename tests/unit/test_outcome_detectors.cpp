@@ -187,6 +187,23 @@ TEST(OutcomeDetectors, MonitorEnergyGrowthAtTheTimeAndPlaceItGrew) {
   EXPECT_EQ(m.verdict(), Outcome::energy_growth);
 }
 
+// An open system (an inlet brings energy in, a sink takes fallen water out): the same pumped-up
+// velocities are not an energy_growth, which is not watched there.
+TEST(OutcomeDetectors, MonitorOpenSystemDoesNotWatchEnergy) {
+  TinyRun run;
+  run.c.boundaries.push_back(ProbeSpec{"sink", "tailwater", {}, {}});
+  Particles& ps = run.scene.particles;
+  OutcomeMonitor m(run.c);
+  std::vector<double> row;
+  for (std::size_t a = 0; a < ps.size(); ++a) ps.u[a] = 0.5;
+  m.sample(run.at(0.0), row);
+  for (std::size_t a = 0; a < ps.size(); ++a) ps.u[a] = 0.8;
+  m.sample(run.at(0.2), row);
+  EXPECT_FALSE(m.sighting(Outcome::energy_growth).seen);
+  EXPECT_EQ(m.verdict(), Outcome::stable);
+  EXPECT_FALSE(m.to_json()["thresholds"]["energy_growth_watched"].get<bool>());
+}
+
 TEST(OutcomeDetectors, MonitorPenetratedLeakedLostBlewUpAndTheMostSevere) {
   TinyRun run;
   Particles& ps = run.scene.particles;
