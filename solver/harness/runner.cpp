@@ -180,8 +180,8 @@ std::string inputs_hash(const std::string& text) {
   return fmt::format("{:016x}", h);
 }
 
-// Run folders elsewhere (--adopt) by inputs hash: completed or blown-up runs only. Also by the
-// hash of the case alone, to name the runs of the same case that another build ran.
+// Run folders elsewhere (--adopt) by inputs hash: completed or blown-up runs only; each with its
+// resolved case and build, to say why a run of the same case is not adopted (not_adopted_because).
 AdoptIndex adoptable_runs(const RunnerOptions& opt) {
   AdoptIndex index;
   for (const auto& top : opt.adopt) {
@@ -210,7 +210,7 @@ AdoptIndex adoptable_runs(const RunnerOptions& opt) {
 
 namespace {
 
-// The lines of a resolved case as "table: line" (a table's keys with the table they sit in).
+// The lines of a resolved case as "[table] key = value" (each key with the table it sits in).
 std::multiset<std::string> keyed_lines(const std::string& text) {
   std::multiset<std::string> out;
   std::istringstream in(text);
