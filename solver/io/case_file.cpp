@@ -22,6 +22,7 @@
 #include "io/input_file.hpp"
 #include "io/limits.hpp"
 #include "kernels/kernels.hpp"
+#include "probes/probe.hpp"
 #include "probes/probe_types.hpp"
 #include "walls/wall_model.hpp"
 
@@ -540,6 +541,7 @@ Case load_case(const std::string& path, const std::vector<std::string>& override
   Case c = parse_case_string(read_input_file(path, "case file", limits::kMaxTextFileBytes), path, overrides);
   std::error_code ec;
   c.source_dir = std::filesystem::absolute(path, ec).parent_path().string();
+  check_probes(c);  // after source_dir: a probe's reference data sits beside the case
   return c;
 }
 

@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 
+#include <fmt/format.h>
+
+#include "io/case_file.hpp"
 #include "probes/probe_types.hpp"
 
 namespace nappe {
@@ -12,6 +15,18 @@ std::unique_ptr<Probe> make_probe(const ProbeSpec& spec, const Case& c) {
   const ProbeType* t = probe_types().find(spec.type);
   if (!t) throw std::logic_error("probe type not in the registry: " + spec.type);
   return t->make(spec, c);
+}
+
+void check_probes(const Case& c) {
+  for (std::size_t k = 0; k < c.probes.size(); ++k) {
+    try {
+      make_probe(c.probes[k], c);
+    } catch (const CaseError& e) {
+      const std::string what = e.what();
+      if (what.rfind(c.source_path + ":", 0) == 0) throw;
+      throw CaseError(fmt::format("{}: key 'probe[{}]': {}", c.source_path, k, what));
+    }
+  }
 }
 
 bool interpolate_fluid(const ProbeContext& ctx, double x, double y, const std::vector<double>& field, double& out) {

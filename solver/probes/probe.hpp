@@ -53,6 +53,11 @@ class Probe {
 
 std::unique_ptr<Probe> make_probe(const ProbeSpec& spec, const Case& c);
 
+// Each probe's own checks of its keys (its type's factory), when the case is read, so that
+// `nappe check` refuses what `nappe run` would; a factory's CaseError gets the file and the
+// table in front where it does not name them.
+void check_probes(const Case& c);
+
 // SPH interpolation of a field at a point from fluid particles (Shepard-normalised):
 // returns false where no fluid particle is within the support.
 bool interpolate_fluid(const ProbeContext& ctx, double x, double y, const std::vector<double>& field, double& out);
