@@ -1,6 +1,8 @@
 """Dam break on a dry floor: the surge front Z = z/a against T = t sqrt(2g/a) for every
 spacing of the convergence study, against Martin & Moyce (1952) and Koshizuka & Oka (1996)
-(data files in the case folder), the relative error per data point, and snapshots."""
+(data files in the case folder), the relative error per data point, the published MPS front of
+Koshizuka & Oka beside ours (a numerical solution of the same problem: how far two particle
+methods agree, and how far that one runs from its own experiment), and snapshots."""
 import numpy as np
 
 from nappe_report.context import column
@@ -13,6 +15,8 @@ TITLE = "Dam break: surge front (Martin & Moyce; Koshizuka & Oka)"
 INTRO = ("A water column a \u00d7 2a (a = 0.146 m) released on a dry floor; the front Z(T) against the "
          "digitised experiments.")
 DATA = ["martin_moyce_n2_2_a1.125in.csv", "martin_moyce_n2_2_a2.25in.csv", "koshizuka_oka_1996_exp.csv"]
+MPS = "koshizuka_oka_1996_mps.csv"  # numerical (MPS), not an experiment
+MPS_EXPERIMENT = "koshizuka_oka_1996_exp.csv"
 
 
 def reference_files(ctx, run):
@@ -73,6 +77,9 @@ def build(ctx):
             if d:
                 ax1.plot(d["T"], d["Z"], mk, ms=3, mfc="none", color="k", label=name.replace(".csv", ""))
         spread = experiments_band(ax1, [d for _, d in refs if d])
+        mps = read_csv(ctx.reference(MPS) or "")
+        if mps:
+            ax1.plot(mps["T"], mps["Z"], "k--", lw=1.0, label="MPS, Koshizuka & Oka 1996 (numerical)")
         ax1.set_xlabel("T = t \u221a(2g/a)")
         ax1.set_ylabel("Z = z/a")
         ax1.legend(fontsize=5.5)
@@ -91,7 +98,47 @@ def build(ctx):
                  f"{spread[0]:.2g}-{spread[1]:.2g}), the largest over the smallest Z, less 1, reaches "
                  f"{100 * spread[2]:.1f} % (the grey band). " + BIASES)
 
+    mps_paragraph(ctx, series)
+
     times = run.case.get("time", {}).get("snapshot_times") or [0.1, 0.2, 0.3, 0.4]
     with ctx.figure("snapshots", f"Dam break: particles coloured by pressure at t = "
                     f"{', '.join(f'{t:g}' for t in times)} s. {run.describe()}.", size=(6.6, 4.4)) as fig:
         snapshot_series(fig, run, times, ncols=2)
+
+
+def relative(T, Z, ref_T, ref_Z):
+    """rms and mean of Z(T)/Z_ref - 1 at the reference's points with 0.5 <= T within both ranges."""
+    k = (ref_T >= 0.5) & (ref_T <= min(T.max(), ref_T.max()))
+    if k.sum() < 2:
+        return None
+    e = np.interp(ref_T[k], T, Z) / ref_Z[k] - 1
+    return float(np.sqrt(np.mean(e * e))), float(np.mean(e)), int(k.sum())
+
+
+def mps_paragraph(ctx, series):
+    """Our fronts against the published MPS front, and that front against its own experiment."""
+    mps, exp = read_csv(ctx.reference(MPS) or ""), read_csv(ctx.reference(MPS_EXPERIMENT) or "")
+    if not mps:
+        ctx.not_run("front against the published MPS front", f"{MPS} not found beside the case")
+        return
+    parts, finest = [], None
+    for label, r in series:
+        T, Z = column(r.probes, "T"), column(r.probes, "Z")
+        d = relative(T, Z, mps["T"], mps["Z"]) if T is not None and Z is not None else None
+        if d:
+            parts.append(f"{label}: rms {100 * d[0]:.1f} %, mean {100 * d[1]:+.1f} %")
+            finest = d  # the series runs coarse to fine
+    own = relative(mps["T"], mps["Z"], exp["T"], exp["Z"]) if exp else None
+    if not parts:
+        return
+    agree = finest[0] < 0.03 and own is not None and own[1] > 0.05
+    verdict = (" At the finest spacing the two particle methods agree within 3 % while the MPS front runs ahead of "
+               "its experiment: the gap to the data is then what the inviscid problem leaves out (the release, the "
+               "floor), not this solver's discretisation." if agree else
+               " The two particle methods do not agree within 3 % here, or the MPS front does not run ahead of its "
+               "experiment: no conclusion is drawn.")
+    ctx.text("<b>Against a published numerical front.</b> Koshizuka & Oka's MPS result for their own experiment "
+             f"(dashed; {MPS}, PySPH's digitisation) is an inviscid particle solution of the same problem. Our front "
+             f"against it (Z/Z<sub>MPS</sub> - 1 at its points, T ≥ 0.5): {'; '.join(parts)}." +
+             (f" The MPS front against the experiment it was published with: rms {100 * own[0]:.1f} %, mean "
+              f"{100 * own[1]:+.1f} % ({own[2]} points)." if own else "") + verdict)
