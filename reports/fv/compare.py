@@ -366,8 +366,10 @@ def differences(sph, fv, paper=None):
         t, du, dl, n = gap
         out.append(f"The nappe's upper and lower surfaces at t = {t:g} s differ by {du * 100:.1f} and {dl * 100:.1f} cm on "
                    f"average over {n} columns.")
-    out.append(f"Cost: SPH {s.get('steps', 0)} steps, {s.get('cpu_seconds', 0):.0f} CPU-s ({s.get('threads', 1)} threads); "
-               f"FV {f.get('steps', 0)} steps, {f.get('cpu_seconds', 0):.0f} CPU-s ({f.get('np', 1)} rank(s)).")
+    threads, ranks = s.get('threads', 1), f.get('np', 1)
+    out.append(f"Cost: SPH {s.get('steps', 0)} steps, {s.get('cpu_seconds', 0):.0f} CPU-s ({threads} "
+               f"thread{'s' if threads != 1 else ''}); FV {f.get('steps', 0)} steps, {f.get('cpu_seconds', 0):.0f} "
+               f"CPU-s ({ranks} rank{'s' if ranks != 1 else ''}).")
     return " ".join(out)
 
 

@@ -258,12 +258,13 @@ std::string boundary_field(const Grid& g, const std::string& walls, const std::s
 
 }  // namespace
 
-// The open boundaries as in OpenFOAM's weirOverflow tutorial (interFoam/laminar): at the inlet
-// a flow rate whose velocity profile follows alpha (variableHeightFlowRateInletVelocity) and an
-// alpha that is zero-gradient within [0, 1] (variableHeightFlowRate), so the inflow depth
-// follows the level beside it as the SPH inlet's does; at the outlet the pressure is
-// atmospheric (prghPressure, p = 0: the nappe falls through it at the atmosphere's pressure),
-// water leaves freely and only air may come back in.
+// The open boundaries. The inlet is OpenFOAM's open-channel pair, as its interFoam
+// weirOverflow tutorial uses it: a flow rate whose velocity profile follows alpha
+// (variableHeightFlowRateInletVelocity) and an alpha that is zero-gradient within [0, 1]
+// (variableHeightFlowRate), so the inflow depth follows the level beside it as the SPH inlet's
+// does. The outlet, under a free nappe rather than a tailwater: atmospheric pressure
+// (prghPressure, p = 0: the nappe falls through it at the atmosphere's pressure), water leaves
+// freely and only air may come back in.
 void write_initial_fields(const fs::path& dir, const Case& c, const Grid& g, const std::vector<std::size_t>& cells) {
   const ProbeSpec* in = inlet_of(c);
   const double flow_rate = in ? in->get("q") * g.dx : 0.0;  // m^3/s through the slab dx thick

@@ -26,14 +26,14 @@ std::vector<std::string> steady_columns(const Case& c, const Plan& p) {
   for (const auto& m : c.steady.metrics) {
     const auto dot = m.find('.');
     const std::string probe = m.substr(0, dot), col = dot == std::string::npos ? "" : m.substr(dot + 1);
-    if (!p.has_weir || probe != p.weir.name || std::find(allowed.begin(), allowed.end(), col) == allowed.end())
+    if (!p.has_weir || probe != p.weir.name || std::find(allowed.begin(), allowed.end(), col) == allowed.end()) {
+      const std::string watched = p.has_weir ? p.weir.name + ".{q_section, h0_gauge, q_volume, h0_volume, q_rehbock}"
+                                             : std::string("(this case has no weir_rating probe)");
       throw CaseError(
           fmt::format("{}: key 'steady.metrics': \"{}\" has no FV counterpart; nappe fv watches the "
                       "weir_rating probe's columns: {}",
-                      c.source_path, m,
-                      p.has_weir ? p.weir.name + ".{q_section, h0_gauge, q_volume, "
-                                                 "h0_volume, q_rehbock}"
-                                 : "(this case has no weir_rating probe)"));
+                      c.source_path, m, watched));
+    }
     cols.push_back(col);
   }
   return cols;

@@ -35,7 +35,6 @@
 #include "run/signals.hpp"
 #include "run/steady_state.hpp"
 #include "stability/outcome_monitor.hpp"
-#include "version.hpp"
 #include "walls/wall_model.hpp"
 
 namespace nappe {
