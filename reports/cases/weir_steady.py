@@ -138,7 +138,7 @@ def heads_table(ctx, studies):
             rows.append([s.name, label.split("=")[-1].strip(), num(h["h0_w"], ".3f"), num(h["h0_dx"], ".3g"),
                          num(h["cd"], ".4f"), num(h["cd_rehbock"], ".4f"), pct(h["err_r"]), pct(h["err_kc"]),
                          "yes" if h["steady"] else "NO", num(h["t_steady"] if h["steady"] else None, ".3g"),
-                         num(h["wall"], ".3g"), num(h["cpu"], ".3g")])
+                         num(h["wall"], ".0f"), num(h["cpu"], ".0f")])
     miss = [h for _, hs in studies for h in hs if not abs(h["err_r"]) < 0.02]
     ctx.text(f"<b>The heads of the rating studies.</b> Target (issue 17): |cd/cd<sub>Rehbock</sub> - 1| &lt; 2 % at "
              f"every head at h\u2080/\u0394 \u2265 20, each head steady. {len(miss)} of "
@@ -192,7 +192,7 @@ def fv_table(ctx, studies, fv):
         rows.append([name, f"{h['run'].dx:g}", num(h["h0_w"], ".3f"), num(h["h0_dx"], ".3g"), num(h["h0"], ".4f"),
                      num(h["cd"], ".4f"), num(h["cd_rehbock"], ".4f"), pct(h["err_r"]), pct(h["err_kc"]),
                      "yes" if h["steady"] else "NO", num(h["t_steady"] if h["steady"] else None, ".3g"),
-                     num(h["mb_error"], ".1e"), num(h["cpu"], ".3g")])
+                     num(h["mb_error"], ".1e"), num(h["cpu"], ".0f")])
     ctx.text("<b>The same head by finite volumes.</b> `nappe fv` writes the scene for interFoam: a flow-rate inlet "
              "whose depth follows the level (variableHeightFlowRateInletVelocity, variableHeightFlowRate), the sink "
              "as an outlet at atmospheric pressure, the same probes, and the same steady rule between segments. "
