@@ -39,7 +39,8 @@ def target_run(ctx):
 
 def fast_run(ctx, target):
     """The run the coarse checks are read from: the fast test's. Among the case tests' runs (run
-    folders that no study made, e.g. build/runs-ctest), the case's wall at the closest spacing
+    folders that no study made, e.g. build/runs-ctest; those right under it first, not the
+    reliability tests' scratch runs nested deeper), the case's wall at the closest spacing
     coarser than its own, the shortest of them (weir_coarse to 0.5 s, not weir_10s at the same
     spacing); where no case test runs coarser (the tank's fast test runs at the case's own
     spacing), the target run. Without case-test runs, study runs stand in (the closest coarser
@@ -48,7 +49,8 @@ def fast_run(ctx, target):
     wall = ctx.case_file.get("scheme", {}).get("wall", "hybrid")
     usable = [r for r in ctx.runs if r.status == "completed" and dx and r.scheme("wall") == wall]
     tests = [r for r in usable if r.inputs is None]
-    pool = tests if tests else usable
+    own = [r for r in tests if getattr(r, "top_level", True)]  # not the reliability tests' scratch runs
+    pool = own or tests or usable
     coarser = [r for r in pool if r.dx > dx * (1 + 1e-6)]
     if coarser:
         return min(coarser, key=lambda r: (abs(math.log(r.dx / dx)), r.summary.get("t_end", 0)))

@@ -90,6 +90,7 @@ class Run:
         self.inputs = read_json(os.path.join(folder, "study_inputs.json"))
         self._case = None
         self._probes = None
+        self.top_level = True  # discover(): False for a run folder nested below a case test's
 
     @property
     def ok(self):
@@ -227,5 +228,10 @@ def discover(study_dirs, run_dirs):
     for d in study_dirs:
         studies += [Study(p) for p in walk(d, 2, "study.json")]
     for d in run_dirs:
-        runs += [Run(p) for p in walk(d, 3, "summary.json")]
+        for p in walk(d, 3, "summary.json"):
+            r = Run(p)
+            # A case test's own folder sits right under the runs folder (build/runs-ctest/weir_coarse);
+            # deeper ones are the reliability tests' scratch runs (runs-ctest/reliability/lists/...).
+            r.top_level = os.path.dirname(os.path.abspath(p)) == os.path.abspath(d)
+            runs.append(r)
     return [s for s in studies if s.data], [r for r in runs if r.ok]

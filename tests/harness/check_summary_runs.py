@@ -3,7 +3,8 @@
 targets from the run at the case's own dx and t_end; coarse checks from the fast test's run,
 also when a study has runs closer to the case's spacing (issue 15: with the nightly's weir
 study at 1.5 cm, the weir's coarse checks were read from that study run, not from the fast
-test's 2 cm, 0.5 s run; the tank's from H/dx = 15 instead of its fast test at H/dx = 30)."""
+test's 2 cm, 0.5 s run; the tank's from H/dx = 15 instead of its fast test at H/dx = 30), and not
+from a reliability test's shorter scratch run of the same case nested below build/runs-ctest."""
 import os
 import sys
 from types import SimpleNamespace
@@ -12,8 +13,8 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from nappe_report import checks  # noqa: E402
 
 
-def run(name, dx, t_end, study=False, wall="hybrid"):
-    return SimpleNamespace(name=name, status="completed", dx=dx, summary={"t_end": t_end},
+def run(name, dx, t_end, study=False, wall="hybrid", top_level=True):
+    return SimpleNamespace(name=name, status="completed", dx=dx, summary={"t_end": t_end}, top_level=top_level,
                            inputs={"hash": "x"} if study else None, scheme=lambda k, w=wall: w if k == "wall" else "")
 
 
@@ -39,6 +40,10 @@ weir_study = [run(f"study {d}", d, 1.0, study=True) for d in (0.04, 0.02, 0.015,
 weir_tests = [run("weir_coarse", 0.02, 0.5), run("weir_10s", 0.02, 10.0), run("weir_paper", 0.01, 1.0)]
 expect("weir, nightly", picked(ctx(0.01, 1.0, weir_study + weir_tests))[1], "weir_coarse")
 expect("weir, studies only", picked(ctx(0.01, 1.0, weir_study))[1], "study 0.015")
+# A reliability test's scratch run of the same case and spacing, shorter, nested below runs-ctest
+# (runs-ctest/reliability/lists/weir_coarse, 0.2 s): not the fast test's run.
+scratch = [run("reliability/lists/weir_coarse", 0.02, 0.2, top_level=False)]
+expect("weir, with a scratch run", picked(ctx(0.01, 1.0, weir_study + weir_tests + scratch))[1], "weir_coarse")
 tank_study = [run(f"study {d}", d, 2.0, study=True) for d in (0.04, 0.02, 0.01, 0.005)]
 tank_tests = [run("hydrostatic_tank_hybrid", 0.02, 2.0), run("hydrostatic_tank_dummy", 0.02, 2.0, wall="dummy")]
 target, fast = picked(ctx(0.02, 2.0, tank_tests + tank_study))
