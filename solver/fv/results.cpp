@@ -23,6 +23,7 @@
 #include "fv/weir_series.hpp"
 #include "io/checked_file.hpp"
 #include "probes/measures.hpp"
+#include "run/steady_state.hpp"
 #include "version.hpp"
 
 namespace fs = std::filesystem;
@@ -147,9 +148,7 @@ double weir_results(const Case& c, const Grid& g, const Plan& plan, const FoamSe
   double t1 = samples.back().t, change = NAN;
   if (!plan.steady_columns.empty()) {
     const double t_steady = weir_steady_time(c, plan, samples, change);
-    m["steady"] = std::isfinite(t_steady) ? 1.0 : 0.0;
-    m["t_steady"] = t_steady;
-    m["steady_change"] = change;
+    steady_metrics(t_steady, change, m);
     if (std::isfinite(t_steady)) t1 = t_steady;
   }
   std::vector<WeirSample> window;

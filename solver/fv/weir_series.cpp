@@ -1,6 +1,7 @@
 // The weir's FV time series, the open boundaries' flows and the steady rule (weir_series.hpp).
 #include "fv/weir_series.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "fv/foam_io.hpp"
@@ -91,9 +92,8 @@ double steady_value(const Sample& s, const std::string& column) {
 }  // namespace
 
 double Flows::out_at(double time) const {
-  double v = 0;
-  for (std::size_t k = 0; k < t.size() && t[k] <= time * (1 + 1e-12); ++k) v = out[k];
-  return v;
+  const auto after = std::upper_bound(t.begin(), t.end(), time * (1 + 1e-12));  // t is in step order
+  return after == t.begin() ? 0.0 : out[std::size_t(after - t.begin()) - 1];
 }
 
 Flows read_flows(const Grid& g, const fs::path& foam_dir) {

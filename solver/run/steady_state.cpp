@@ -79,9 +79,13 @@ double steady_time(const SteadySpec& spec, const std::vector<double>& t, const s
 
 void SteadyMonitor::finish(const ProbeContext&, Metrics& m) {
   if (spec_.metrics.empty()) return;
-  m["steady"] = reached() ? 1.0 : 0.0;
-  m["t_steady"] = reached() ? t_steady_ : NAN;
-  m["steady_change"] = last_change_;  // the last relative change of a window mean
+  steady_metrics(reached() ? t_steady_ : NAN, last_change_, m);
+}
+
+void steady_metrics(double t_steady, double last_change, Metrics& m) {
+  m["steady"] = std::isfinite(t_steady) ? 1.0 : 0.0;
+  m["t_steady"] = t_steady;
+  m["steady_change"] = last_change;  // the last relative change of a window mean
 }
 
 // Layout: t_steady, last change, then per sample its time and the metrics' values.

@@ -47,4 +47,8 @@ double window_mean_change(const std::vector<double>& t, const std::vector<std::v
 double steady_time(const SteadySpec& spec, const std::vector<double>& t, const std::vector<std::vector<double>>& values,
                    double* last_change = nullptr);
 
+// The verdict's metrics, the SPH run's and the FV run's alike: steady (1/0), t_steady (NaN when
+// not steady), steady_change (the change then, or at the last sample).
+void steady_metrics(double t_steady, double last_change, Metrics& m);
+
 }  // namespace nappe
