@@ -101,13 +101,9 @@ void print_keys(bool json) {
 // purpose: it is the list of the subcommands and their options, one declaration a line, read
 // best as one list.
 static int nappe_main(int argc, char** argv) {
-  // Spinning OpenMP threads have made 2-thread runs 10x slower while another process ran;
-  // wait passively unless the user says otherwise (read by libgomp at its first use). But a
-  // purely passive wait puts a futex sleep and wake-up into each of the ~10 parallel regions
-  // of an RK stage: the 2-thread weir at dx = 2 cm ran slower than 1 thread (5.15 s vs 4.96 s).
-  // A short spin first (20 000 iterations, some microseconds) catches the next region: 3.69 s.
-  setenv("OMP_WAIT_POLICY", "passive", 0);
-  setenv("GOMP_SPINCOUNT", "20000", 0);
+  // No OpenMP region runs here: the parallel loops are the thread team's (particles/
+  // thread_team.hpp), which spins a bounded time between loops whatever OMP_WAIT_POLICY says;
+  // OpenMP gives only the thread count (OMP_NUM_THREADS, --threads).
   CLI::App app{"nappe: a 2D WCSPH solver for free-surface hydraulics with its verification & validation harness"};
   app.set_version_flag("--version", std::string("nappe ") + kVersion + " (" + kGitCommit + ")");
   app.require_subcommand(1);

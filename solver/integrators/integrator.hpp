@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "particles/particles.hpp"
+#include "particles/thread_team.hpp"
 #include "physics/rates.hpp"
 #include "registry.hpp"
 #include "scheme.hpp"
@@ -19,14 +20,13 @@ struct StateCopy {
   void save(const Particles& ps) {
     const std::size_t n = ps.size();
     for (auto* f : {&x, &y, &u, &v, &rho}) f->resize(n);
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-    for (std::size_t i = 0; i < n; ++i) {
+    parallel_for(n, [&](std::size_t i) {
       x[i] = ps.x[i];
       y[i] = ps.y[i];
       u[i] = ps.u[i];
       v[i] = ps.v[i];
       rho[i] = ps.rho[i];
-    }
+    });
   }
   void restore(Particles& ps) const {
     ps.x = x;

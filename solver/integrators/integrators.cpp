@@ -3,57 +3,56 @@
 //   U1 = U0 + dt/6 (k1 + 2 k2 + 2 k3 + k4)
 #include "integrators/integrators.hpp"
 
+#include "particles/thread_team.hpp"
+
 namespace nappe {
 
 namespace {
-// a = base + s * k, for every state field
+// ps = base + s * k, for every state field
 void axpy_state(Particles& ps, const StateCopy& base, double s, const Rates& k) {
-  const std::size_t n = ps.size();
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(ps.size(), [&](std::size_t i) {
     ps.x[i] = base.x[i] + s * k.dx[i];
     ps.y[i] = base.y[i] + s * k.dy[i];
     ps.u[i] = base.u[i] + s * k.du[i];
     ps.v[i] = base.v[i] + s * k.dv[i];
     ps.rho[i] = base.rho[i] + s * k.drho[i];
-  }
+  });
 }
-void accumulate(Rates& acc, double w, const Rates& k, bool first) {
-  const std::size_t n = k.dx.size();
-  acc.resize(n);
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (first) {
-      acc.dx[i] = w * k.dx[i];
-      acc.dy[i] = w * k.dy[i];
-      acc.du[i] = w * k.du[i];
-      acc.dv[i] = w * k.dv[i];
-      acc.drho[i] = w * k.drho[i];
-    } else {
-      acc.dx[i] += w * k.dx[i];
-      acc.dy[i] += w * k.dy[i];
-      acc.du[i] += w * k.du[i];
-      acc.dv[i] += w * k.dv[i];
-      acc.drho[i] += w * k.drho[i];
-    }
-  }
+// RK4's two updates after a stage, in one pass over the particles: the weighted sum of the
+// stages, acc = (first ? 0 : acc) + w k, then the state at which the next stage is evaluated,
+// ps = base + s k (last: ps = base + s acc, the step's end).
+void accumulate_and_step(Particles& ps, Rates& acc, double w, const Rates& k, bool first, const StateCopy& base,
+                         double s, bool last) {
+  acc.resize(k.dx.size());
+  const auto add = [&](std::vector<double>& a, const std::vector<double>& r, std::size_t i) {
+    a[i] = first ? w * r[i] : a[i] + w * r[i];
+  };
+  parallel_for(ps.size(), [&](std::size_t i) {
+    add(acc.dx, k.dx, i);
+    add(acc.dy, k.dy, i);
+    add(acc.du, k.du, i);
+    add(acc.dv, k.dv, i);
+    add(acc.drho, k.drho, i);
+    const Rates& r = last ? acc : k;
+    ps.x[i] = base.x[i] + s * r.dx[i];
+    ps.y[i] = base.y[i] + s * r.dy[i];
+    ps.u[i] = base.u[i] + s * r.du[i];
+    ps.v[i] = base.v[i] + s * r.dv[i];
+    ps.rho[i] = base.rho[i] + s * r.drho[i];
+  });
 }
 }  // namespace
 
 void RK4::step(Particles& ps, double dt, const RateFn& rates) {
   start_.save(ps);
   rates(ps, k_);
-  accumulate(acc_, 1.0, k_, true);
-  axpy_state(ps, start_, 0.5 * dt, k_);
+  accumulate_and_step(ps, acc_, 1.0, k_, true, start_, 0.5 * dt, false);
   rates(ps, k_);
-  accumulate(acc_, 2.0, k_, false);
-  axpy_state(ps, start_, 0.5 * dt, k_);
+  accumulate_and_step(ps, acc_, 2.0, k_, false, start_, 0.5 * dt, false);
   rates(ps, k_);
-  accumulate(acc_, 2.0, k_, false);
-  axpy_state(ps, start_, dt, k_);
+  accumulate_and_step(ps, acc_, 2.0, k_, false, start_, dt, false);
   rates(ps, k_);
-  accumulate(acc_, 1.0, k_, false);
-  axpy_state(ps, start_, dt / 6.0, acc_);
+  accumulate_and_step(ps, acc_, 1.0, k_, false, start_, dt / 6.0, true);
 }
 
 // Predictor-corrector (Monaghan 1989): U* = U0 + dt/2 L(U0); U** = U0 + dt/2 L(U*);
@@ -64,15 +63,13 @@ void PredictorCorrector::step(Particles& ps, double dt, const RateFn& rates) {
   axpy_state(ps, start_, 0.5 * dt, k_);
   rates(ps, k_);
   axpy_state(ps, start_, 0.5 * dt, k_);
-  const std::size_t n = ps.size();
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(ps.size(), [&](std::size_t i) {
     ps.x[i] = 2.0 * ps.x[i] - start_.x[i];
     ps.y[i] = 2.0 * ps.y[i] - start_.y[i];
     ps.u[i] = 2.0 * ps.u[i] - start_.u[i];
     ps.v[i] = 2.0 * ps.v[i] - start_.v[i];
     ps.rho[i] = 2.0 * ps.rho[i] - start_.rho[i];
-  }
+  });
 }
 
 // Symplectic velocity Verlet written for rates that depend on u and rho as well as x
@@ -85,9 +82,7 @@ void PredictorCorrector::step(Particles& ps, double dt, const RateFn& rates) {
 void Symplectic::step(Particles& ps, double dt, const RateFn& rates) {
   start_.save(ps);
   rates(ps, k0_);
-  const std::size_t n = ps.size();
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(ps.size(), [&](std::size_t i) {
     if (ps.kind[i] == Kind::fluid) {
       ps.x[i] += dt * (start_.u[i] + 0.5 * dt * k0_.du[i]);
       ps.y[i] += dt * (start_.v[i] + 0.5 * dt * k0_.dv[i]);
@@ -95,14 +90,13 @@ void Symplectic::step(Particles& ps, double dt, const RateFn& rates) {
     ps.u[i] += dt * k0_.du[i];
     ps.v[i] += dt * k0_.dv[i];
     ps.rho[i] += dt * k0_.drho[i];
-  }
+  });
   rates(ps, k_);
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(ps.size(), [&](std::size_t i) {
     ps.u[i] = start_.u[i] + 0.5 * dt * (k0_.du[i] + k_.du[i]);
     ps.v[i] = start_.v[i] + 0.5 * dt * (k0_.dv[i] + k_.dv[i]);
     ps.rho[i] = start_.rho[i] + 0.5 * dt * (k0_.drho[i] + k_.drho[i]);
-  }
+  });
 }
 
 // Default CFL numbers: about 0.75 of the critical CFL measured by bisection on the tank

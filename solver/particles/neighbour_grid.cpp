@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <omp.h>
+#include "particles/thread_team.hpp"
 
 namespace nappe {
 
@@ -28,12 +28,17 @@ bool NeighbourGrid::update(Particles& ps, double cell_size, double skin, double 
 double NeighbourGrid::max_displacement(const Particles& ps) const {
   const std::size_t n = std::min(ps.size(), x_ref_.size());
   const double *x = ps.x.data(), *y = ps.y.data(), *xr = x_ref_.data(), *yr = y_ref_.data();
-  double d2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(max : d2) if (n >= kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dx = x[i] - xr[i], dy = y[i] - yr[i];
-    d2 = std::max(d2, dx * dx + dy * dy);
-  }
+  const double d2 = parallel_reduce(
+      n, 0.0,
+      [&](std::size_t lo, std::size_t hi) {
+        double m = 0.0;
+        for (std::size_t i = lo; i < hi; ++i) {
+          const double dx = x[i] - xr[i], dy = y[i] - yr[i];
+          m = std::max(m, dx * dx + dy * dy);
+        }
+        return m;
+      },
+      [](double a, double b) { return std::max(a, b); });
   return std::sqrt(d2);
 }
 
@@ -69,11 +74,10 @@ void NeighbourGrid::sort_and_build(Particles& ps, double cell_size) {
   const std::size_t nkey = 2 * ncell;
   cell_of_.resize(n);
   count_.assign(nkey + 1, 0);
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(n, [&](std::size_t i) {
     const std::size_t c = static_cast<std::size_t>(cell_y(y_ref_[i])) * nx_ + cell_x(x_ref_[i]);
     cell_of_[i] = static_cast<std::uint32_t>(2 * c + (ps.kind[i] == Kind::fluid ? 0 : 1));
-  }
+  });
   for (std::size_t i = 0; i < n; ++i) ++count_[cell_of_[i] + 1];
   start_.assign(nkey + 1, 0);
   for (std::size_t c = 0; c < nkey; ++c) start_[c + 1] = start_[c] + count_[c + 1];
@@ -172,7 +176,7 @@ std::size_t NeighbourGrid::append_within(double xi, double yi, double r2max, std
   return n;
 }
 
-// One scan of the 3x3 stencil per particle (three contiguous index ranges); each thread lists
+// One scan of the 3x3 stencil per particle (three contiguous index ranges); each chunk lists
 // a contiguous range of particles into its own piece, kept from step to step. The piece is
 // first sized to the number of candidates of its range (a cheap count of cell ranges), so the
 // fill never reallocates and a list's address is known as soon as it is written.
@@ -187,12 +191,10 @@ void NeighbourGrid::build_lists(const Particles& ps) {
   n_wall_.resize(n);
   is_wall_.resize(n);
   for (std::size_t i = 0; i < n; ++i) is_wall_[i] = kind[i] != Kind::fluid;
-  part_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-#pragma omp parallel num_threads(static_cast <int>(part_.size()))
-  {
-    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
-    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
+  part_.resize(team_parts());
+  const std::size_t chunks = part_.size();
+  team_chunks(chunks, [&](std::size_t t) {
+    const std::size_t lo = chunk_begin(n, t, chunks), hi = chunk_begin(n, t + 1, chunks);
     std::size_t bound = 0, widest = 0;
     for (std::size_t i = lo; i < hi; ++i) {
       const Rows rows = stencil(x[i], y[i]);
@@ -225,7 +227,7 @@ void NeighbourGrid::build_lists(const Particles& ps) {
       n_wall_[i] = static_cast<std::uint32_t>(nw);
       out += nf + nw;
     }
-  }
+  });
 }
 
 }  // namespace nappe

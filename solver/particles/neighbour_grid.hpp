@@ -24,16 +24,6 @@
 
 namespace nappe {
 
-// Inside a parallel region: fn(i) for every i of the ranges [bounds[r], bounds[r+1]), each thread
-// taking the ranges r = its number, + the number of threads, ... (one range each when the region
-// has as many threads as ranges). Which thread sums a particle never changes a result: every
-// particle sums its own neighbours.
-template <class Fn> void for_each_in_ranges(const std::vector<std::size_t>& bounds, Fn&& fn) {
-  const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads());
-  for (std::size_t r = static_cast<std::size_t>(omp_get_thread_num()); r + 1 < bounds.size(); r += nt)
-    for (std::size_t i = bounds[r]; i < bounds[r + 1]; ++i) fn(i);
-}
-
 class NeighbourGrid {
  public:
   // Sorts `ps` by cell and builds the lists from its positions now. cell_size = support + skin.
@@ -124,8 +114,8 @@ class NeighbourGrid {
   void build_lists(const Particles& ps);
   std::size_t append_within(double xi, double yi, double r2max, std::uint32_t b, std::uint32_t e, std::size_t i,
                             std::uint32_t* out, std::size_t n) const;
-  // The lists live in one piece per thread (each thread lists a contiguous range of
-  // particles); the list of i starts at first_[i]: n_fluid_[i] fluid, then n_wall_[i] walls.
+  // The lists live in one piece per chunk (a chunk lists a contiguous range of particles,
+  // particles/thread_team.hpp); the list of i starts at first_[i]: n_fluid_[i] fluid, then n_wall_[i] walls.
   // A piece is sized to the stencil candidates of its range before it is filled, so it never
   // moves while filled; its memory is not initialised (only what is written is resident).
   struct Piece {

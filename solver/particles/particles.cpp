@@ -2,14 +2,14 @@
 
 #include <algorithm>
 
+#include "particles/thread_team.hpp"
+
 namespace nappe {
 
 namespace {
 template <class T> void apply_order(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& tmp) {
   tmp.resize(order.size());
-  const std::size_t n = order.size();
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) tmp[i] = a[order[i]];
+  parallel_for(order.size(), [&](std::size_t i) { tmp[i] = a[order[i]]; });
   a.swap(tmp);
 }
 template <class T> void keep_if(std::vector<T>& a, const std::vector<std::uint8_t>& keep) {

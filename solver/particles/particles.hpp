@@ -11,12 +11,6 @@
 
 namespace nappe {
 
-// Below this many elements a light, memory-bound loop runs on one thread: starting and joining
-// an OpenMP region (two threads, a spin then a futex wake) costs more than the loop. Measured:
-// PySPH's dam break (4672 particles) ran in 10.7 s on two threads with these loops parallel,
-// 9.6 s on one. The pair loop, the wall pressure and the lists are parallel at any size.
-constexpr std::size_t kParallelMin = 50000;
-
 enum class Kind : std::uint8_t { fluid = 0, wall_interface = 1, wall_dummy = 2 };
 
 inline bool is_wall(Kind k) { return k != Kind::fluid; }

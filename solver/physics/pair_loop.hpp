@@ -17,6 +17,7 @@
 #include <cstdint>
 
 #include "particles/neighbour_grid.hpp"
+#include "particles/thread_team.hpp"
 #include "physics/artificial_viscosity.hpp"
 #include "physics/continuity.hpp"
 #include "physics/hu_adams_momentum.hpp"
@@ -36,20 +37,18 @@ void stage_fields(Particles& ps, const NeighbourGrid& grid, const K& kern, const
   const std::size_t n = ps.size();
   sf.V.resize(n);
   sf.c.resize(n);
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(n, [&](std::size_t i) {
     if (ps.kind[i] == Kind::fluid || Wall::evolves) ps.p[i] = eos.tait_pressure(ps.rho[i]);
     sf.V[i] = ps.m[i] / ps.rho[i];
-  }
+  });
   if constexpr (Wall::adami_pressure) {
     const PhaseScope phase(Phase::wall_pressure);
     adami_wall_pressure(ps, grid, kern, sp, eos, sf.V);
   }
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
+  parallel_for(n, [&](std::size_t i) {
     if (Wall::adami_pressure && ps.kind[i] != Kind::fluid) sf.V[i] = ps.m[i] / ps.rho[i];
     sf.c[i] = eos.sound_speed(ps.rho[i]);
-  }
+  });
 }
 
 // The kernel as the pair loop evaluates it: tabulated (default) or exact. The neighbour lists
@@ -139,7 +138,7 @@ template <class Eval, class Density> struct PairTerms {
 };
 
 // The pair loop, a gather: each particle sums over its own neighbours, so each pair is seen
-// from both sides and OpenMP needs no locks (DualSPHysics style). It walks the grid's
+// from both sides and the threads need no locks (DualSPHysics style). It walks the grid's
 // neighbour lists (built once per step): the physics terms over the fluid neighbours, then
 // over the (few) wall neighbours.
 template <class Eval, class Wall, class Density> class PairLoop {
@@ -301,18 +300,21 @@ std::uint64_t pair_loop(Particles& ps, const NeighbourGrid& grid, const Eval& ev
   out.resize(n);
   const PairLoop<Eval, Wall, Density> loop(ps, grid, ev, sp, sf);
   const Kind* kind = ps.kind.data();
-  // Threads split the particles by their lists' lengths (grid.balanced_ranges), not by index.
-  const auto& ranges =
-      grid.balanced_ranges(static_cast<std::size_t>(omp_get_max_threads()),
-                           Wall::evolves ? NeighbourGrid::Work::pair_loop_and_walls : NeighbourGrid::Work::pair_loop);
-  std::uint64_t pairs = 0;
-  const int threads = static_cast<int>(ranges.size() - 1);
-#pragma omp parallel num_threads(threads) reduction(+ : pairs)
-  for_each_in_ranges(ranges, [&](std::size_t i) {
-    out.dx[i] = out.dy[i] = out.du[i] = out.dv[i] = out.drho[i] = 0.0;
-    if (kind[i] == Kind::fluid) pairs += loop.fluid_particle(i, out);
-    else if constexpr (Wall::evolves) loop.evolving_wall_particle(i, out);
+  // The chunks split the particles by their lists' lengths (grid.balanced_ranges), not by index.
+  const auto& ranges = grid.balanced_ranges(
+      team_parts(), Wall::evolves ? NeighbourGrid::Work::pair_loop_and_walls : NeighbourGrid::Work::pair_loop);
+  std::vector<std::uint64_t> pairs_of(ranges.size() - 1, 0);
+  team_chunks(ranges.size() - 1, [&](std::size_t c) {
+    std::uint64_t pairs = 0;
+    for (std::size_t i = ranges[c]; i < ranges[c + 1]; ++i) {
+      out.dx[i] = out.dy[i] = out.du[i] = out.dv[i] = out.drho[i] = 0.0;
+      if (kind[i] == Kind::fluid) pairs += loop.fluid_particle(i, out);
+      else if constexpr (Wall::evolves) loop.evolving_wall_particle(i, out);
+    }
+    pairs_of[c] = pairs;
   });
+  std::uint64_t pairs = 0;
+  for (const std::uint64_t p : pairs_of) pairs += p;
   return pairs;
 }
 

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "particles/thread_team.hpp"
+
 namespace nappe {
 
 std::string GuardVerdict::message() const {
@@ -37,10 +39,14 @@ GuardVerdict diagnose(const Particles& ps, std::size_t i, double rho0, double ma
 // The first offending particle in store order: found in parallel, diagnosed once.
 GuardVerdict check_state(const Particles& ps, double rho0, double max_dev) {
   const std::size_t n = ps.size();
-  std::size_t first = n;
-#pragma omp parallel for schedule(static) reduction(min : first) if (n >= kParallelMin)
-  for (std::size_t i = 0; i < n; ++i)
-    if (!diagnose(ps, i, rho0, max_dev).ok) first = std::min(first, i);
+  const std::size_t first = parallel_reduce(
+      n, n,
+      [&](std::size_t lo, std::size_t hi) {
+        for (std::size_t i = lo; i < hi; ++i)
+          if (!diagnose(ps, i, rho0, max_dev).ok) return i;
+        return n;
+      },
+      [](std::size_t a, std::size_t b) { return std::min(a, b); });
   return first < n ? diagnose(ps, first, rho0, max_dev) : GuardVerdict{};
 }
 

@@ -24,6 +24,7 @@
 #include "io/checked_file.hpp"
 #include "io/vtk_writer.hpp"
 #include "particles/neighbour_grid.hpp"
+#include "particles/thread_team.hpp"
 #include "physics/rates.hpp"
 #include "probes/probe.hpp"
 #include "run/checkpoint.hpp"
@@ -124,16 +125,26 @@ bool is_in(const std::vector<double>& ts, double t) {
 // only above |u| = c/8). Without fluid: `fallback`. vmax: the largest speed.
 double cfl_time_step(const Particles& ps, const TaitEOS& eos, double h, double cfl, double skin, double fallback,
                      double& vmax) {
-  double inv_dt = 0, vm = 0;
-  const std::size_t n = ps.size();
-#pragma omp parallel for schedule(static) reduction(max : vm, inv_dt) if (n >= kParallelMin)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (ps.kind[i] != Kind::fluid) continue;
-    const double speed = std::hypot(ps.u[i], ps.v[i]);
-    vm = std::max(vm, speed);
-    inv_dt = std::max(inv_dt, std::max(eos.sound_speed(ps.rho[i]), speed) / h);
-  }
-  vmax = vm;
+  struct Fastest {
+    double speed = 0, inv_dt = 0;
+  };
+  const Fastest f = parallel_reduce(
+      ps.size(), Fastest{},
+      [&](std::size_t lo, std::size_t hi) {
+        Fastest m;
+        for (std::size_t i = lo; i < hi; ++i) {
+          if (ps.kind[i] != Kind::fluid) continue;
+          const double speed = std::hypot(ps.u[i], ps.v[i]);
+          m.speed = std::max(m.speed, speed);
+          m.inv_dt = std::max(m.inv_dt, std::max(eos.sound_speed(ps.rho[i]), speed) / h);
+        }
+        return m;
+      },
+      [](Fastest a, Fastest b) {
+        return Fastest{std::max(a.speed, b.speed), std::max(a.inv_dt, b.inv_dt)};
+      });
+  const double inv_dt = f.inv_dt;
+  vmax = f.speed;
   double dt = inv_dt > 0 ? cfl / inv_dt : fallback;
   if (vmax > 0) dt = std::min(dt, 0.25 * std::min(skin, 0.5 * h) / vmax);
   return dt;
@@ -398,21 +409,29 @@ void Run::write_last_good() {
 bool Run::count_lost_and_penetrated() {
   const PhaseScope phase(Phase::penetration);
   std::vector<std::uint8_t> keep(ps_.size(), 1);
-  long gone = 0, newly_penetrated = 0;
+  struct Counts {
+    long gone = 0, newly_penetrated = 0;
+  };
+  const auto [gone, newly_penetrated] = parallel_reduce(
+      ps_.size(), Counts{},
+      [&](std::size_t lo, std::size_t hi) {
+        Counts c;
+        for (std::size_t i = lo; i < hi; ++i) {
+          if (ps_.kind[i] != Kind::fluid) continue;
+          if (!scene_.in_domain(ps_.x[i], ps_.y[i])) {
+            keep[i] = 0;
+            ++c.gone;
+          } else if (!ps_.penetrated[i] && scene_.penetrated(ps_.x[i], ps_.y[i])) {
+            ps_.penetrated[i] = 1;
+            ++c.newly_penetrated;
+          }
+        }
+        return c;
+      },
+      [](Counts a, Counts b) {
+        return Counts{a.gone + b.gone, a.newly_penetrated + b.newly_penetrated};
+      });
   double mass_gone = 0;
-#pragma omp parallel for schedule(static) reduction(+ : gone, newly_penetrated) if (ps_.size() >= kParallelMin)
-  for (std::size_t i = 0; i < ps_.size(); ++i) {
-    if (ps_.kind[i] != Kind::fluid) continue;
-    if (!scene_.in_domain(ps_.x[i], ps_.y[i])) {
-      keep[i] = 0;
-      ++gone;
-      continue;
-    }
-    if (!ps_.penetrated[i] && scene_.penetrated(ps_.x[i], ps_.y[i])) {
-      ps_.penetrated[i] = 1;
-      ++newly_penetrated;
-    }
-  }
   k_.penetrated += newly_penetrated;
   if (!gone) return false;
   for (std::size_t i = 0; i < ps_.size(); ++i)                // in the store's order: the same sum at any thread count

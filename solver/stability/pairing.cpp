@@ -3,15 +3,16 @@
 #include <cmath>
 #include <vector>
 
+#include "particles/thread_team.hpp"
+
 namespace nappe {
 
 Pairing pairing(const Particles& ps, const NeighbourGrid& grid, double distance) {
   const std::size_t n = ps.size();
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<double> first2(n, kInf), second2(n, kInf);  // squared distances to the two nearest
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (std::size_t a = 0; a < n; ++a) {
-    if (ps.kind[a] != Kind::fluid) continue;
+  parallel_for(n, [&](std::size_t a) {
+    if (ps.kind[a] != Kind::fluid) return;
     const auto nb = grid.fluid_neighbours(a);
     for (std::size_t k = 0; k < nb.n; ++k) {
       const std::uint32_t b = nb.first[k];
@@ -22,7 +23,7 @@ Pairing pairing(const Particles& ps, const NeighbourGrid& grid, double distance)
         first2[a] = r2;
       } else if (r2 < second2[a]) second2[a] = r2;
     }
-  }
+  });
   Pairing out;
   long fluid = 0, paired = 0;
   const double f2 = kPairRatio * kPairRatio;

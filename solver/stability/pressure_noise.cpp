@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "kernels/kernels.hpp"
+#include "particles/thread_team.hpp"
 
 namespace nappe {
 
@@ -12,9 +13,8 @@ PressureNoise pressure_noise(const Particles& ps, const NeighbourGrid& grid, Ker
   const std::size_t n = ps.size();
   std::vector<double> delta(n, 0.0);
   with_kernel(kernel, h, [&](const auto& kern) {
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-    for (std::size_t a = 0; a < n; ++a) {
-      if (ps.kind[a] != Kind::fluid) continue;
+    parallel_for(n, [&](std::size_t a) {
+      if (ps.kind[a] != Kind::fluid) return;
       double num = 0, den = 0;
       const auto nb = grid.fluid_neighbours(a);
       for (std::size_t k = 0; k < nb.n; ++k) {
@@ -26,7 +26,7 @@ PressureNoise pressure_noise(const Particles& ps, const NeighbourGrid& grid, Ker
         den += wv;
       }
       if (den > 0) delta[a] = eos.tait_pressure(ps.rho[a]) - num / den;
-    }
+    });
   });
   // Summed in store order: the same number at any thread count.
   PressureNoise out;

@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "particles/neighbour_grid.hpp"
+#include "particles/thread_team.hpp"
 #include "physics/tait_eos.hpp"
 #include "scheme.hpp"
 
@@ -26,12 +27,9 @@ void adami_wall_pressure(Particles& ps, const NeighbourGrid& grid, const K& kern
   const double* p = ps.p.data();
   const double* rho = ps.rho.data();
   const Kind* kind = ps.kind.data();
-  // Threads split the walls by their lists' lengths (the wet walls are few, and not spread evenly).
-  const auto& ranges =
-      grid.balanced_ranges(static_cast<std::size_t>(omp_get_max_threads()), NeighbourGrid::Work::walls_only);
-  const int threads = static_cast<int>(ranges.size() - 1);
-#pragma omp parallel num_threads(threads)
-  for_each_in_ranges(ranges, [&](std::size_t s) {
+  // The chunks split the walls by their lists' lengths (the wet walls are few, and not spread evenly).
+  const auto& ranges = grid.balanced_ranges(team_parts(), NeighbourGrid::Work::walls_only);
+  team_for_ranges(ranges, [&](std::size_t s) {
     if (kind[s] == Kind::fluid) return;
     const double xs = x[s], ys = y[s], nxs = ps.nx[s], nys = ps.ny[s];
     double num = 0.0, den = 0.0;
