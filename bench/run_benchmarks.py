@@ -19,7 +19,9 @@ What it measures, against the targets of the performance issue:
                            the 1 -> 2 thread speed-up, and the per-phase shares of the run, of
                            its first and of its last fifth (summary.json "phases"). The 1 cm
                            run on two threads is the README main job's run.
-  nightly                  with --nightly only: `ctest -L nightly` on both cores, wall seconds.
+  nightly                  with --nightly only: `ctest -L nightly` on both cores, wall seconds
+                           and each test's; --nightly-only times it alone and adds it, with its
+                           own date and commit, to the results already in --out.
   pysph                    PySPH's `pysph.examples.dam_break_2d --tf 1.0 --openmp` (installed
                            from Debian if missing: ~1.2 GiB) against nappe on the same scene
                            and dx, both on two threads; PySPH's first run compiles, the second
@@ -176,7 +178,9 @@ def weir(nappe, work, dx):
 def nightly(build):
     t0 = time.monotonic()
     r = sh(["ctest", "--test-dir", build, "-L", "nightly", "-j2"], 2, check=False)
-    return {"wall_seconds": time.monotonic() - t0, "returncode": r.returncode, "tail": r.stdout[-2000:]}
+    tests = [{"name": m.group(1), "status": m.group(2), "seconds": float(m.group(3))}
+             for m in re.finditer(r"Test\s+#\d+: (\S+) \.*\s*(\S+(?: \S+)?)\s+([0-9.]+) sec", r.stdout)]
+    return {"wall_seconds": time.monotonic() - t0, "returncode": r.returncode, "tests": tests, "tail": r.stdout[-2000:]}
 
 
 def critical_cfl(nappe, work):
@@ -250,7 +254,8 @@ def readme_table(res):
          fmt("pysph_ratio", lambda x: f"{x:.1f}× ({res['pysph']['pysph_wall_seconds']:.1f} s / {res['pysph']['nappe_wall_seconds']:.1f} s)")
          + mark("pysph_ratio"), "≥ 6×"),
         ("nightly test set (`ctest -L nightly`, both cores)",
-         fmt("nightly_minutes", lambda x: f"{x:.0f} min") + mark("nightly_minutes") if res.get("nightly") else "not measured (run with --nightly)",
+         fmt("nightly_minutes", lambda x: f"{x:.0f} min") + mark("nightly_minutes") + nightly_sitting(res)
+         if res.get("nightly") else "not measured (run with --nightly)",
          "≤ 30 min"),
     ]
     cfl = res.get("critical_cfl")
@@ -299,6 +304,41 @@ def cfl_values(cfl):
     return [by_label.get(f"wall=hybrid, integrator={i}") for i in ("rk4", "predictor_corrector", "symplectic")]
 
 
+def nightly_sitting(res):
+    """Where the nightly was timed in a sitting of its own (--nightly-only): when, on what."""
+    m = res["nightly"].get("machine")
+    if not m:
+        return ""
+    failed = sum(1 for t in res["nightly"].get("tests", []) if t["status"] != "Passed")
+    return f", its own sitting: {m['date'][:16].replace('T', ' ')}, commit {m['commit']}, {failed} not passed"
+
+
+def write_readme(table):
+    p = os.path.join(ROOT, "README.md")
+    with open(p) as f:
+        text = f.read()
+    new = re.sub(r"(<!-- bench:begin -->\n).*?(\n<!-- bench:end -->)", lambda m: m.group(1) + table + m.group(2),
+                 text, flags=re.S)
+    with open(p, "w") as f:
+        f.write(new)
+    print(f"updated {p}")
+
+
+def nightly_only(a):
+    with open(a.out) as f:
+        res = json.load(f)
+    stamp = machine()
+    res["nightly"] = nightly(a.build)
+    res["nightly"]["machine"] = stamp
+    res["verdicts"] = verdicts(res)
+    res["readme_table"] = readme_table(res)
+    with open(a.out, "w") as f:
+        json.dump(res, f, indent=1)
+    print(res["readme_table"])
+    if a.update_readme:
+        write_readme(res["readme_table"])
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
@@ -306,8 +346,12 @@ def main():
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--no-pysph", action="store_true")
     ap.add_argument("--update-readme", action="store_true")
-    ap.add_argument("--nightly", action="store_true", help="also time `ctest -L nightly` (about half an hour)")
+    ap.add_argument("--nightly", action="store_true", help="also time `ctest -L nightly` (an hour or more)")
+    ap.add_argument("--nightly-only", action="store_true",
+                    help="time `ctest -L nightly` alone and add it, with its own date and commit, to the results in --out")
     a = ap.parse_args()
+    if a.nightly_only:
+        return nightly_only(a)
     nappe = os.path.join(a.build, "solver", "nappe")
     if not os.path.exists(nappe):
         sys.exit(f"run_benchmarks: {nappe} not found: build first (tools/build.sh)")
@@ -357,14 +401,7 @@ def main():
     print(res["readme_table"])
     print(f"wrote {a.out}")
     if a.update_readme:
-        p = os.path.join(ROOT, "README.md")
-        with open(p) as f:
-            text = f.read()
-        new = re.sub(r"(<!-- bench:begin -->\n).*?(\n<!-- bench:end -->)", lambda m: m.group(1) + res["readme_table"] + m.group(2),
-                     text, flags=re.S)
-        with open(p, "w") as f:
-            f.write(new)
-        print(f"updated {p}")
+        write_readme(res["readme_table"])
     shutil.rmtree(work, ignore_errors=True)
 
 
