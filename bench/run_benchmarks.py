@@ -254,6 +254,7 @@ def readme_table(res):
          fmt("pysph_ratio", lambda x: f"{x:.1f}× ({res['pysph']['pysph_wall_seconds']:.1f} s / {res['pysph']['nappe_wall_seconds']:.1f} s)")
          + mark("pysph_ratio"), "≥ 6×"),
         ("nightly test set (`ctest -L nightly`, both cores)",
+         ("> " if not res.get("nightly", {}).get("complete", True) else "") +
          fmt("nightly_minutes", lambda x: f"{x:.0f} min") + mark("nightly_minutes") + nightly_sitting(res)
          if res.get("nightly") else "not measured (run with --nightly)",
          "≤ 30 min"),
@@ -305,12 +306,15 @@ def cfl_values(cfl):
 
 
 def nightly_sitting(res):
-    """Where the nightly was timed in a sitting of its own (--nightly-only): when, on what."""
-    m = res["nightly"].get("machine")
+    """Where the nightly was timed in a sitting of its own (--nightly-only): when, on what; and
+    whether it was stopped before its end (then its time is a lower bound)."""
+    n = res["nightly"]
+    m = n.get("machine")
     if not m:
         return ""
-    failed = sum(1 for t in res["nightly"].get("tests", []) if t["status"] != "Passed")
-    return f", its own sitting: {m['date'][:16].replace('T', ' ')}, commit {m['commit']}, {failed} not passed"
+    failed = sum(1 for t in n.get("tests", []) if t["status"] != "Passed")
+    stopped = "" if n.get("complete", True) else f", stopped with {n['tests_not_run']} of {n['tests_total']} tests not run: a lower bound"
+    return f" (its own sitting: {m['date'][:16].replace('T', ' ')}, commit {m['commit']}, {failed} failed{stopped})"
 
 
 def write_readme(table):

@@ -28,6 +28,22 @@ namespace {
   throw StudyError(fmt::format("{}: key '{}': {}", file, key, what));
 }
 
+// toml++ breaks a long array over lines; a --set takes one line (case_file refuses control
+// characters). A raw newline is never inside a TOML string (toml++ writes the escape \n), so each one
+// and the indentation after it become one space.
+std::string one_line(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] != '\n') {
+      out += s[i];
+      continue;
+    }
+    while (i + 1 < s.size() && (s[i + 1] == ' ' || s[i + 1] == '\t')) ++i;
+    out += ' ';
+  }
+  return out;
+}
+
 // A TOML value as a --set literal (strings quoted, so that "true" stays a string) and for display.
 void literal(const toml::node& n, const std::string& file, const std::string& key, std::string& lit, std::string& shown,
              double& number) {
@@ -48,7 +64,7 @@ void literal(const toml::node& n, const std::string& file, const std::string& ke
   } else if (auto a = n.as_array(); a && !a->empty()) {  // a velocity [u, v], a polygon [[x, y], ...]
     std::ostringstream os;
     os << *a;  // TOML syntax; floats stay floats
-    lit = shown = os.str();
+    lit = shown = one_line(os.str());
     const toml::node* first = a->get(0);
     while (first->is_array() && !first->as_array()->empty()) first = first->as_array()->get(0);
     if (auto f0 = first->as_floating_point()) number = f0->get();

@@ -29,7 +29,8 @@ int usable_cores() {
 
 // Spins until ready() or kTeamSpinSeconds have passed; returns ready(). With more threads than
 // cores it does not spin: a spinning thread would hold the core that the thread it waits for
-// needs (three threads on two cores: 0.26 ms a loop spinning, against 0.06 ms asleep).
+// needs (three threads on two cores, one fixed part per thread: 0.26-0.40 ms a loop spinning,
+// 0.06-0.10 ms without; with chunks and no spin, 1-16 us: bench/README.md).
 template <class Ready> bool spin_until(Ready ready, bool may_spin) {
   if (!may_spin) return ready();
   using Clock = std::chrono::steady_clock;

@@ -12,7 +12,9 @@
 #              same inputs run once); a study whose case does not exist yet is skipped. The
 #              studies never run at the same time (they take both cores). Then nightly.report
 #              renders build/verification-report.pdf from them. Costs: see each study file;
-#              in all about 70 min of CPU, 35-40 min on the two cores (2 runs at once).
+#              the whole nightly set took more than 78 min on the two cores on 2026-12-19
+#              (stopped with the tank's studies and the report to run; bench/results.json
+#              "nightly": the rating study 39 min, the three FV runs 17-25 min each).
 add_test(NAME report_smoke
          COMMAND ${CMAKE_COMMAND} -DNAPPE=$<TARGET_FILE:nappe> -DPYTHON=${NAPPE_PYTHON}
                  -DSOURCE=${CMAKE_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR}

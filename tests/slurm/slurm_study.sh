@@ -107,9 +107,11 @@ if [ "$mode" = nightly ]; then
   klast=$("$py" -c 'import json,sys; t=json.load(open(sys.argv[1]))["tasks"][-1]; print(t["index"], t["label"], t["folder"], sep="\t")' \
     "$(dirname "$kjobs")/manifest.json")
   IFS=$'\t' read -r kindex klabel kfolder <<<"$klast"
-  # the runner writes study_inputs.json just before it starts `nappe run`; 2 s later the run steps
+  # the runner writes study_inputs.json just before it starts `nappe run`; half a second later
+  # the run steps (its set-up takes milliseconds, the run 2-3 s on two threads: a kill after 2 s
+  # came after the end once the thread team made it faster, 2026-12-19)
   cluster_wait 300 "the last task's run starting" test -e "$kfolder/study_inputs.json"
-  sleep 2
+  sleep 0.5
   scancel "${karray}_${kindex}"
   rc=0; wait "$waiter" || rc=$?
   cat "$out/kill.log"
