@@ -334,11 +334,18 @@ def nightly_only(a):
     stamp = machine()
     res["nightly"] = nightly(a.build)
     res["nightly"]["machine"] = stamp
+    write_results(res, a)
+
+
+def write_results(res, a):
+    """The verdicts and the README table from `res`, all written to --out (and the README)."""
     res["verdicts"] = verdicts(res)
     res["readme_table"] = readme_table(res)
+    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
     with open(a.out, "w") as f:
         json.dump(res, f, indent=1)
     print(res["readme_table"])
+    print(f"wrote {a.out}")
     if a.update_readme:
         write_readme(res["readme_table"])
 
@@ -396,16 +403,7 @@ def main():
     if mic:
         res["context"] = mic["context"]
         res["benchmarks"] = mic["benchmarks"]
-    res["verdicts"] = verdicts(res)
-    res["readme_table"] = readme_table(res)
-
-    os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
-    with open(a.out, "w") as f:
-        json.dump(res, f, indent=1)
-    print(res["readme_table"])
-    print(f"wrote {a.out}")
-    if a.update_readme:
-        write_readme(res["readme_table"])
+    write_results(res, a)
     shutil.rmtree(work, ignore_errors=True)
 
 

@@ -13,8 +13,6 @@
 // step may add, reaches skin/2; covers() tests the criterion at the positions now (the time
 // loop tests it at every stage and redoes a step that broke it); missing_pairs() checks the
 // lists against a fresh build (the debug check NAPPE_CHECK_LISTS=1, and the unit tests).
-#include <omp.h>
-
 #include <cstdint>
 #include <memory>
 #include <utility>
