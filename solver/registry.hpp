@@ -13,16 +13,6 @@
 
 namespace nappe {
 
-// A numeric parameter of a family member, as the case file spells it.
-struct ParamDecl {
-  std::string key;       // key inside the family's table, e.g. "repulsion_range" in [wall]
-  std::string unit;      // "-" when dimensionless
-  double default_value;  // a resolve hook may give 0 a meaning ("0: the water height")
-  double lo, hi;         // allowed range [lo, hi] ((lo, hi] when lo_open)
-  bool lo_open;
-  std::string doc;
-};
-
 // Entry needs `std::string name` and `bool is_default`.
 template <class Entry> class Registry {
  public:

@@ -25,6 +25,16 @@ def own_configuration(ctx):
     return cf.get("discretisation", {}).get("dx"), cf.get("time", {}).get("t_end")
 
 
+def own_wall(ctx):
+    """The case's wall: its case file's scheme.wall, else the solver's default wall as the runs
+    state it (the first of summary.json's scheme_families.wall); None when neither says (runs
+    older than scheme_families): then no wall is preferred."""
+    wall = ctx.case_file.get("scheme", {}).get("wall")
+    if wall is None:
+        wall = next((r.family("wall")[0] for r in ctx.runs if r.family("wall")), None)
+    return wall
+
+
 def target_run(ctx):
     """The completed run at the case's own dx and t_end with the case's own scheme, or None."""
     dx, t_end = own_configuration(ctx)
@@ -32,7 +42,7 @@ def target_run(ctx):
     if not own:
         return None
     scheme = ctx.case_file.get("scheme", {})
-    wall = scheme.get("wall", "hybrid")
+    wall = own_wall(ctx)
     own.sort(key=lambda r: (r.scheme("wall") != wall, any(r.scheme(k) != v for k, v in scheme.items() if k != "wall")))
     return own[0]
 
@@ -46,8 +56,8 @@ def fast_run(ctx, target):
     spacing), the target run. Without case-test runs, study runs stand in (the closest coarser
     spacing); the run column names the run either way."""
     dx, _ = own_configuration(ctx)
-    wall = ctx.case_file.get("scheme", {}).get("wall", "hybrid")
-    usable = [r for r in ctx.runs if r.status == "completed" and dx and r.scheme("wall") == wall]
+    wall = own_wall(ctx)
+    usable = [r for r in ctx.runs if r.status == "completed" and dx and (wall is None or r.scheme("wall") == wall)]
     tests = [r for r in usable if r.inputs is None]
     own = [r for r in tests if getattr(r, "top_level", True)]  # not the reliability tests' scratch runs
     pool = own or tests or usable

@@ -24,7 +24,9 @@ from reportlab.pdfbase.ttfonts import TTFont  # noqa: E402
 from reportlab.platypus import (Image, KeepTogether, PageBreak, Paragraph, SimpleDocTemplate,  # noqa: E402
                                 Spacer, Table, TableStyle)
 
-plt.rcParams.update({"font.size": 8, "axes.titlesize": 8, "legend.fontsize": 7, "figure.dpi": 150})
+# The report's figure style (every module that draws for it imports this one).
+FIGURE_STYLE = {"font.size": 8, "axes.titlesize": 8, "legend.fontsize": 7, "figure.dpi": 150}
+plt.rcParams.update(FIGURE_STYLE)
 
 # DejaVu (shipped with matplotlib) has the Greek letters the captions use (Δ, ρ, η, φ).
 _FONT_DIR = os.path.join(matplotlib.get_data_path(), "fonts", "ttf")
@@ -133,7 +135,7 @@ class Report:
         s.figures.append(entry)
 
     def image(self, s, name, path, caption):
-        """An image another module drew (e.g. reports/fv/compare.py) added as a figure."""
+        """An image another module drew (e.g. fv/compare.py) added as a figure."""
         ok = bool(path) and os.path.exists(path) and os.path.getsize(path) > 0
         entry = {"name": name, "file": path, "caption": caption, "status": "ok" if ok else "failed",
                  "bytes": os.path.getsize(path) if ok else 0}

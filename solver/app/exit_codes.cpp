@@ -4,8 +4,8 @@
 #include <exception>
 
 #include "harness/study_spec.hpp"
-#include "io/case_file.hpp"
 #include "io/checked_file.hpp"
+#include "model/case_error.hpp"
 #include "run/run_status.hpp"
 
 namespace nappe {

@@ -15,7 +15,7 @@
 #include "app/exit_codes.hpp"
 #include "app/validators.hpp"
 #include "fv/fv_run.hpp"
-#include "io/case_file.hpp"
+#include "input/case_file.hpp"
 #include "io/checked_file.hpp"
 
 namespace {

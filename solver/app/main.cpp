@@ -13,7 +13,7 @@
 #include "app/exit_codes.hpp"
 #include "app/validators.hpp"
 #include "geometry/scene.hpp"
-#include "io/case_file.hpp"
+#include "input/case_file.hpp"
 #include "io/checked_file.hpp"
 #include "io/limits.hpp"
 #include "run/simulation.hpp"
@@ -36,7 +36,7 @@ std::vector<fs::path> case_roots() {
 
 // A path to a case file or folder, or the name of a bundled case.
 // A name that cannot be looked up (a symlink loop, too long) goes to load_case as it is, which
-// says what is wrong with it (io/input_file).
+// says what is wrong with it (input/input_file).
 std::string nappe::resolve_case(const std::string& arg) {
   fs::path p(arg);
   std::error_code ec;

@@ -7,7 +7,7 @@
 #include "app/commands.hpp"
 #include "app/exit_codes.hpp"
 #include "harness/slurm_executor.hpp"
-#include "io/case_file.hpp"
+#include "model/case_error.hpp"
 
 namespace {
 

@@ -15,8 +15,8 @@
 #include "app/exit_codes.hpp"
 #include "harness/slurm_executor.hpp"
 #include "harness/study.hpp"
-#include "io/case_file.hpp"
 #include "io/checked_file.hpp"
+#include "model/case_error.hpp"
 
 namespace {
 

@@ -17,7 +17,7 @@
 #include <fmt/format.h>
 
 #include "boundaries/open_boundary.hpp"
-#include "io/case_file.hpp"
+#include "model/case_error.hpp"
 
 namespace nappe {
 
@@ -25,7 +25,7 @@ namespace {
 
 class Inlet final : public OpenBoundary {
  public:
-  Inlet(const ProbeSpec& spec, const Case& c, std::uint8_t zone)
+  Inlet(const TypedTable& spec, const Case& c, std::uint8_t zone)
       : OpenBoundary(spec, zone), r_(rect_of(spec)), dx_(c.dx), by_level_(spec.get_str("mode") == "level"),
         q_(spec.get("q")), cols_(std::max(1L, std::lround((r_.x1 - r_.x0) / c.dx))),
         max_rows_(std::max(1L, static_cast<long>(std::floor((r_.y1 - r_.y0) / c.dx - 0.5 + 1e-9)))) {
@@ -195,7 +195,7 @@ class Inlet final : public OpenBoundary {
   double u_ = 0;
 };
 
-std::unique_ptr<OpenBoundary> make(const ProbeSpec& s, const Case& c, std::uint8_t zone) {
+std::unique_ptr<OpenBoundary> make(const TypedTable& s, const Case& c, std::uint8_t zone) {
   return std::make_unique<Inlet>(s, c, zone);
 }
 

@@ -5,8 +5,8 @@
 
 #include <fmt/format.h>
 
-#include "io/case_file.hpp"
 #include "kernels/kernels.hpp"
+#include "model/case_error.hpp"
 
 namespace nappe {
 
@@ -27,15 +27,10 @@ void impose_open_boundaries(const std::vector<std::unique_ptr<OpenBoundary>>& bs
     if (ps.zone[i] != 0) bs[ps.zone[i] - 1]->impose(ps, i, r);
 }
 
-const BoundaryType& type_of(const ProbeSpec& spec) {
+const BoundaryType& type_of(const TypedTable& spec) {
   const BoundaryType* t = boundary_types().find(spec.type);
   if (!t) throw std::logic_error("open boundary type not in the registry: " + spec.type);
   return *t;
-}
-
-Rect rect_of(const ProbeSpec& spec) {
-  const auto v = spec.get_vec("rect");
-  return Rect{v[0], v[1], v[2], v[3]};
 }
 
 double hydrostatic_density(const TaitEOS& eos, double rho0, double g, double eta, double y) {

@@ -18,11 +18,11 @@
 #include <vector>
 
 #include "boundaries/mass_ledger.hpp"
-#include "io/case.hpp"
+#include "key_decl.hpp"
+#include "model/case.hpp"
 #include "particles/particles.hpp"
 #include "physics/rates.hpp"
 #include "physics/tait_eos.hpp"
-#include "probes/probe_types.hpp"
 #include "registry.hpp"
 
 namespace nappe {
@@ -37,7 +37,7 @@ struct BoundaryContext {
 
 class OpenBoundary {
  public:
-  OpenBoundary(ProbeSpec spec, std::uint8_t zone) : spec_(std::move(spec)), zone_(zone) {}
+  OpenBoundary(TypedTable spec, std::uint8_t zone) : spec_(std::move(spec)), zone_(zone) {}
   virtual ~OpenBoundary() = default;
   const std::string& name() const { return spec_.name; }
   std::uint8_t zone() const { return zone_; }
@@ -52,14 +52,14 @@ class OpenBoundary {
   virtual void load_state(const std::vector<double>& /*state*/) {}
 
  protected:
-  ProbeSpec spec_;
+  TypedTable spec_;
   std::uint8_t zone_;
 };
 
 struct BoundaryType {
   std::string name, doc;
-  std::vector<ProbeKey> keys;  // the same declarations as a probe's (probes/probe_types.hpp)
-  std::unique_ptr<OpenBoundary> (*make)(const ProbeSpec&, const Case&, std::uint8_t zone);
+  std::vector<KeyDecl> keys;  // the same declarations as a probe's (key_decl.hpp)
+  std::unique_ptr<OpenBoundary> (*make)(const TypedTable&, const Case&, std::uint8_t zone);
   bool is_buffer = true;    // a buffer the fluid sees (at least a kernel support deep, clear of solids); false: a sink
   bool is_default = false;  // none is; the registry lists them by name
 };
@@ -78,11 +78,6 @@ void impose_open_boundaries(const std::vector<std::unique_ptr<OpenBoundary>>& bs
 void check_open_boundaries(const Case& c);
 
 // The region [x0, y0, x1, y1] of a boundary table (every type has `rect`).
-struct Rect {
-  double x0, y0, x1, y1;
-  bool contains(double x, double y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
-};
-Rect rect_of(const ProbeSpec& spec);
 
 // Removes the particles i for which remove(i) is true, keeping the order of the rest (the
 // predicate sees the store before any removal). Returns whether one was removed.
@@ -105,7 +100,7 @@ inline void book_outflow(MassLedger& ledger, const Particles& ps, std::size_t i)
 }
 
 // The registered type of a [[boundary]] table (the case reader checked its name).
-const BoundaryType& type_of(const ProbeSpec& spec);
+const BoundaryType& type_of(const TypedTable& spec);
 
 // Hydrostatic density under a free surface at eta: the inverse Tait of rho0 g (eta - y)
 // (paper eq. 4), the pressure of a gradually varied open-channel flow.

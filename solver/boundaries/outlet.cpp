@@ -16,7 +16,7 @@ namespace {
 
 class Outlet final : public OpenBoundary {
  public:
-  Outlet(const ProbeSpec& spec, std::uint8_t zone) : OpenBoundary(spec, zone), r_(rect_of(spec)) {}
+  Outlet(const TypedTable& spec, std::uint8_t zone) : OpenBoundary(spec, zone), r_(rect_of(spec)) {}
 
   void impose(const Particles& ps, std::size_t i, Rates& r) const override {
     r.dx[i] = ps.u[i];
@@ -37,7 +37,7 @@ class Outlet final : public OpenBoundary {
   const Rect r_;
 };
 
-std::unique_ptr<OpenBoundary> make(const ProbeSpec& s, const Case&, std::uint8_t zone) {
+std::unique_ptr<OpenBoundary> make(const TypedTable& s, const Case&, std::uint8_t zone) {
   return std::make_unique<Outlet>(s, zone);
 }
 

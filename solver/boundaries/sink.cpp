@@ -11,7 +11,7 @@ namespace {
 
 class Sink final : public OpenBoundary {
  public:
-  Sink(const ProbeSpec& spec, std::uint8_t zone) : OpenBoundary(spec, zone), r_(rect_of(spec)) {}
+  Sink(const TypedTable& spec, std::uint8_t zone) : OpenBoundary(spec, zone), r_(rect_of(spec)) {}
 
   bool exchange(Particles& ps, const BoundaryContext& ctx) override {
     return remove_where(ps, [&](std::size_t i) {
@@ -25,7 +25,7 @@ class Sink final : public OpenBoundary {
   const Rect r_;
 };
 
-std::unique_ptr<OpenBoundary> make(const ProbeSpec& s, const Case&, std::uint8_t zone) {
+std::unique_ptr<OpenBoundary> make(const TypedTable& s, const Case&, std::uint8_t zone) {
   return std::make_unique<Sink>(s, zone);
 }
 

@@ -266,7 +266,7 @@ std::string boundary_field(const Grid& g, const std::string& walls, const std::s
 // (prghPressure, p = 0: the nappe falls through it at the atmosphere's pressure), water leaves
 // freely and only air may come back in.
 void write_initial_fields(const fs::path& dir, const Case& c, const Grid& g, const std::vector<std::size_t>& cells) {
-  const ProbeSpec* in = inlet_of(c);
+  const TypedTable* in = inlet_of(c);
   const double flow_rate = in ? in->get("q") * g.dx : 0.0;  // m^3/s through the slab dx thick
   std::string alpha;
   alpha.reserve(cells.size() * 2);

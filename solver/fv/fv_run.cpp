@@ -21,7 +21,7 @@
 #include "fv/plan.hpp"
 #include "fv/results.hpp"
 #include "fv/weir_series.hpp"
-#include "io/case_file.hpp"
+#include "input/case_file.hpp"
 #include "io/checked_file.hpp"
 #include "run/output_lock.hpp"
 

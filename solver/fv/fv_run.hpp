@@ -14,7 +14,7 @@
 #include <optional>
 #include <string>
 
-#include "io/case.hpp"
+#include "model/case.hpp"
 
 namespace nappe::fv {
 

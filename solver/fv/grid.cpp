@@ -9,8 +9,8 @@
 
 #include <fmt/format.h>
 
-#include "io/case_file.hpp"
 #include "io/limits.hpp"
+#include "model/case_error.hpp"
 
 namespace nappe::fv {
 
@@ -46,10 +46,10 @@ template <class Items, class ShapeOf> std::array<double, 4> bounds_of(const Item
 
 }  // namespace
 
-const ProbeSpec* inlet_of(const Case& c) {
-  const ProbeSpec* in = nullptr;
+const TypedTable* inlet_of(const Case& c) {
+  const TypedTable* in = nullptr;
   for (std::size_t k = 0; k < c.boundaries.size(); ++k) {
-    const ProbeSpec& b = c.boundaries[k];
+    const TypedTable& b = c.boundaries[k];
     if (b.type != "inlet") continue;
     if (in)
       throw CaseError(
@@ -86,7 +86,7 @@ std::array<double, 4> mesh_box(const Case& c, double top) {
     box[1] = std::max(box[1], b[1]);
     if (c.boundaries.empty()) box = {std::max(box[0], b[0]), box[1], std::min(box[2], b[2]), box[3]};
   }
-  if (const ProbeSpec* in = inlet_of(c)) box[0] = std::max(box[0], in->get_vec("rect")[2]);
+  if (const TypedTable* in = inlet_of(c)) box[0] = std::max(box[0], in->get_vec("rect")[2]);
   if (std::isfinite(top)) box[3] = top;
   return box;
 }

@@ -11,7 +11,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "io/case.hpp"
+#include "model/case.hpp"
 
 namespace nappe::fv {
 
@@ -50,7 +50,7 @@ Grid make_grid(const Case& c, double dx, double top = NAN);
 // The case's inlet (nullptr without one). One inlet, in discharge mode: the FV patch
 // (variableHeightFlowRateInletVelocity) prescribes a flow rate; a constant-head tank would need
 // another pair of conditions, not written here. Throws CaseError otherwise.
-const ProbeSpec* inlet_of(const Case& c);
+const TypedTable* inlet_of(const Case& c);
 
 // Per solid: how many cells it removed (a solid thinner than a cell can vanish).
 std::vector<std::size_t> solid_cell_counts(const Case& c, const Grid& g);

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "io/case_file.hpp"
+#include "model/case_error.hpp"
 
 namespace nappe::fv {
 

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "fv/grid.hpp"
-#include "io/case.hpp"
+#include "model/case.hpp"
 
 namespace nappe::fv {
 

@@ -13,7 +13,7 @@
 #include "fv/foam_case.hpp"
 #include "fv/grid.hpp"
 #include "fv/plan.hpp"
-#include "io/case.hpp"
+#include "model/case.hpp"
 
 namespace nappe::fv {
 

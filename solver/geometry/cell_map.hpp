@@ -24,7 +24,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "geometry/polygon.hpp"
+#include "model/polygon.hpp"
 
 namespace nappe {
 

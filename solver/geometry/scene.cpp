@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "boundaries/open_boundary.hpp"
-#include "io/case_file.hpp"
+#include "model/case_error.hpp"
 #include "walls/dynamic_crespo2007.hpp"
 #include "walls/wall_model.hpp"
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "geometry/cell_map.hpp"
-#include "io/case.hpp"
+#include "model/case.hpp"
 #include "particles/particles.hpp"
 #include "physics/tait_eos.hpp"
 

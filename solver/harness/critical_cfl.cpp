@@ -10,7 +10,7 @@
 
 #include <fmt/format.h>
 
-#include "io/case_file.hpp"
+#include "input/case_file.hpp"
 
 namespace nappe::harness {
 

@@ -25,7 +25,7 @@
 #include <fmt/ranges.h>
 
 #include "geometry/scene.hpp"
-#include "io/case_file.hpp"
+#include "input/case_file.hpp"
 #include "io/checked_file.hpp"
 #include "version.hpp"
 

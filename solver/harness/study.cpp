@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-#include "io/case_file.hpp"
+#include "input/case_file.hpp"
 #include "io/checked_file.hpp"
 #include "version.hpp"
 

@@ -14,8 +14,8 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
-#include "io/case_file.hpp"
-#include "io/input_file.hpp"
+#include "input/case_file.hpp"
+#include "input/input_file.hpp"
 #include "io/limits.hpp"
 
 namespace nappe::harness {

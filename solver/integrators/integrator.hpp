@@ -5,11 +5,11 @@
 #include <functional>
 #include <memory>
 
+#include "exec/thread_team.hpp"
 #include "particles/particles.hpp"
-#include "particles/thread_team.hpp"
 #include "physics/rates.hpp"
+#include "physics/scheme.hpp"
 #include "registry.hpp"
-#include "scheme.hpp"
 
 namespace nappe {
 

@@ -3,7 +3,7 @@
 //   U1 = U0 + dt/6 (k1 + 2 k2 + 2 k3 + k4)
 #include "integrators/integrators.hpp"
 
-#include "particles/thread_team.hpp"
+#include "exec/thread_team.hpp"
 
 namespace nappe {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "particles/thread_team.hpp"
+#include "exec/thread_team.hpp"
 
 namespace nappe {
 

@@ -113,7 +113,7 @@ class NeighbourGrid {
   std::size_t append_within(double xi, double yi, double r2max, std::uint32_t b, std::uint32_t e, std::size_t i,
                             std::uint32_t* out, std::size_t n) const;
   // The lists live in one piece per chunk (a chunk lists a contiguous range of particles,
-  // particles/thread_team.hpp); the list of i starts at first_[i]: n_fluid_[i] fluid, then n_wall_[i] walls.
+  // exec/thread_team.hpp); the list of i starts at first_[i]: n_fluid_[i] fluid, then n_wall_[i] walls.
   // A piece is sized to the stencil candidates of its range before it is filled, so it never
   // moves while filled; its memory is not initialised (only what is written is resident).
   struct Piece {

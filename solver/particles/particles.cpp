@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "particles/thread_team.hpp"
+#include "exec/thread_team.hpp"
 
 namespace nappe {
 

@@ -8,7 +8,9 @@
 //   struct MyWall {
 //     static constexpr bool in_sums;         // wall particles enter the SPH sums (their p, rho)
 //     static constexpr bool evolves;         // wall density follows continuity, p = Tait (dynamic)
-//     static constexpr bool adami_pressure;  // wall p, rho extrapolated from the fluid (Adami 2012)
+//     static constexpr bool computes_state;  // the wall's p, rho come from its own pass (wall_state)
+//     template <class K> static void wall_state(Particles&, const NeighbourGrid&, const K& kernel,
+//                                               const SchemeParams&, const TaitEOS&, const std::vector<double>& V);
 //     explicit MyWall(const SchemeParams&);
 //     void contact(Kind kind_j, double r2, double dx, double dy, PairSums& s) const;  // its extra force
 //   };
@@ -16,21 +18,21 @@
 #include <cmath>
 #include <cstdint>
 
+#include "exec/phase_clock.hpp"
+#include "exec/thread_team.hpp"
 #include "particles/neighbour_grid.hpp"
-#include "particles/thread_team.hpp"
 #include "physics/artificial_viscosity.hpp"
 #include "physics/continuity.hpp"
 #include "physics/hu_adams_momentum.hpp"
 #include "physics/laminar_viscosity_morris1997.hpp"
 #include "physics/rates.hpp"
 #include "physics/rusanov_diffusion.hpp"
-#include "run/phase_clock.hpp"
-#include "walls/adami_dummy_pressure.hpp"
 
 namespace nappe {
 
-// Pressure from the state: Tait for fluid (and evolving walls); Adami walls get theirs from
-// the fluid afterwards. Then volumes and sound speeds of everybody.
+// Pressure from the state: Tait for fluid (and evolving walls); a wall that computes its own
+// state (e.g. Adami's dummy particles, walls/adami_dummy_pressure.hpp) gets it from the fluid
+// afterwards, in its own pass. Then volumes and sound speeds of everybody.
 template <class Wall, class K>
 void stage_fields(Particles& ps, const NeighbourGrid& grid, const K& kern, const SchemeParams& sp, const TaitEOS& eos,
                   StageFields& sf) {
@@ -41,12 +43,12 @@ void stage_fields(Particles& ps, const NeighbourGrid& grid, const K& kern, const
     if (ps.kind[i] == Kind::fluid || Wall::evolves) ps.p[i] = eos.tait_pressure(ps.rho[i]);
     sf.V[i] = ps.m[i] / ps.rho[i];
   });
-  if constexpr (Wall::adami_pressure) {
+  if constexpr (Wall::computes_state) {
     const PhaseScope phase(Phase::wall_pressure);
-    adami_wall_pressure(ps, grid, kern, sp, eos, sf.V);
+    Wall::wall_state(ps, grid, kern, sp, eos, sf.V);
   }
   parallel_for(n, [&](std::size_t i) {
-    if (Wall::adami_pressure && ps.kind[i] != Kind::fluid) sf.V[i] = ps.m[i] / ps.rho[i];
+    if (Wall::computes_state && ps.kind[i] != Kind::fluid) sf.V[i] = ps.m[i] / ps.rho[i];
     sf.c[i] = eos.sound_speed(ps.rho[i]);
   });
 }

@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "particles/neighbour_grid.hpp"
+#include "physics/scheme.hpp"
 #include "physics/tait_eos.hpp"
-#include "scheme.hpp"
 
 namespace nappe {
 

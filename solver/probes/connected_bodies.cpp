@@ -8,7 +8,7 @@
 
 #include <fmt/format.h>
 
-#include "io/case_file.hpp"
+#include "model/case_error.hpp"
 
 namespace nappe {
 

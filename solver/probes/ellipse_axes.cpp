@@ -95,7 +95,7 @@ const ProbeType kType{
     "Monaghan (1994) solved with GSL",
     {required("strain_rate", ParamKind::number, "1/s", "initial strain rate A0 (u = -A0 x, v = A0 y)"),
      required("radius", ParamKind::number, "m", "initial radius R")},
-    [](const ProbeSpec& s, const Case&) -> std::unique_ptr<Probe> { return std::make_unique<EllipseAxes>(s); }};
+    [](const TypedTable& s, const Case&) -> std::unique_ptr<Probe> { return std::make_unique<EllipseAxes>(s); }};
 const Registrar<ProbeType> reg{kType};
 }  // namespace
 

@@ -10,7 +10,7 @@
 
 #include <fmt/format.h>
 
-#include "io/case_file.hpp"
+#include "model/case_error.hpp"
 
 #include "probes/connected_bodies.hpp"
 #include "probes/probe.hpp"
@@ -80,7 +80,7 @@ class FirstContact final : public Probe {
 };
 
 namespace {
-std::unique_ptr<Probe> make(const ProbeSpec& s, const Case&) {
+std::unique_ptr<Probe> make(const TypedTable& s, const Case&) {
   const auto fail = [&](const std::string& key, const std::string& what) {
     throw CaseError(fmt::format("probe '{}' (first_contact): key '{}': {}", s.name, key, what));
   };

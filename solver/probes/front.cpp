@@ -32,10 +32,10 @@
 
 #include <fmt/format.h>
 
-#include "io/case_file.hpp"
+#include "input/input_file.hpp"
 #include "io/checked_file.hpp"
-#include "io/input_file.hpp"
 #include "io/limits.hpp"
+#include "model/case_error.hpp"
 #include "probes/probe.hpp"
 #include "probes/probe_types.hpp"
 #include "probes/probes.hpp"
@@ -88,7 +88,7 @@ struct Series {
 
 class Front final : public Probe {
  public:
-  Front(const ProbeSpec& s, const Case& c) : Probe(s) {
+  Front(const TypedTable& s, const Case& c) : Probe(s) {
     double X0 = INFINITY, X1 = -INFINITY, Y0 = INFINITY;
     for (const auto& w : c.water) {
       double x0, y0, x1, y1;
@@ -248,7 +248,7 @@ const ProbeType kType{
      optional_key("t_max_star", ParamKind::number, "-", "data points with T above this are not compared", 9.0),
      optional_key("marks", ParamKind::vector, "-", "T values at which Z is reported (metrics front_Z_at_T<T>)",
                   std::vector<double>{})},
-    [](const ProbeSpec& s, const Case& c) -> std::unique_ptr<Probe> { return std::make_unique<Front>(s, c); }};
+    [](const TypedTable& s, const Case& c) -> std::unique_ptr<Probe> { return std::make_unique<Front>(s, c); }};
 const Registrar<ProbeType> reg{kType};
 }  // namespace
 

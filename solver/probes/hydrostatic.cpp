@@ -84,7 +84,7 @@ const ProbeType kType{
     "still-water metrics against p = rho0 g (eta - y): pressure errors, speed, penetration, wall gap, mass",
     {optional_key("after", ParamKind::number, "s", "max_speed is measured after this time (capped at t_end/2)", 1.0),
      optional_key("near_wall", ParamKind::number, "-", "near-wall band width in dx", 3.0)},
-    [](const ProbeSpec& s, const Case&) -> std::unique_ptr<Probe> { return std::make_unique<Hydrostatic>(s); }};
+    [](const TypedTable& s, const Case&) -> std::unique_ptr<Probe> { return std::make_unique<Hydrostatic>(s); }};
 const Registrar<ProbeType> reg{kType};
 }  // namespace
 

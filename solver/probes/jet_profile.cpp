@@ -67,7 +67,7 @@ const ProbeType kType{
     {required("times", ParamKind::vector, "s", "times (each must be a snapshot or output time)"),
      required("x_min", ParamKind::number, "m", "start of the profile"),
      required("x_max", ParamKind::number, "m", "end of the profile")},
-    [](const ProbeSpec& s, const Case&) -> std::unique_ptr<Probe> { return std::make_unique<JetProfile>(s); }};
+    [](const TypedTable& s, const Case&) -> std::unique_ptr<Probe> { return std::make_unique<JetProfile>(s); }};
 const Registrar<ProbeType> reg{kType};
 }  // namespace
 

@@ -39,9 +39,9 @@
 
 #include <fmt/format.h>
 
-#include "io/case_file.hpp"
 #include "io/checked_file.hpp"
 #include "kernels/kernels.hpp"
+#include "model/case_error.hpp"
 #include "probes/probe.hpp"
 #include "probes/probe_types.hpp"
 #include "probes/probes.hpp"
@@ -170,7 +170,7 @@ namespace {
 // average = [t0, t1] the time mean <name>.p<k>_mean over that window (trapezoid over steps).
 class Pressure final : public Probe {
  public:
-  Pressure(const ProbeSpec& s, const Case& c) : Probe(s) {
+  Pressure(const TypedTable& s, const Case& c) : Probe(s) {
     const auto xy = s.get_vec("points");
     const auto nrm = s.get_vec("normals");
     const std::string what = fmt::format("probe '{}'", s.name);
@@ -290,7 +290,7 @@ class Pressure final : public Probe {
 // plateau_pressure_error = plateau_pressure_star / plateau_pressure_star_data - 1.
 class ImpactPressure final : public Probe {
  public:
-  ImpactPressure(const ProbeSpec& s, const Case& c) : Probe(s) {
+  ImpactPressure(const TypedTable& s, const Case& c) : Probe(s) {
     const std::string what = fmt::format("probe '{}'", s.name);
     const auto xy = s.get_vec("point");
     const auto n = s.get_vec("normal");
@@ -500,7 +500,7 @@ const ProbeType kPressure{
      optional_key("min_support", ParamKind::number, "-", "below this fluid kernel sum the point is dry, p = 0", 0.5),
      optional_key("average", ParamKind::vector, "s", "[t0, t1]: time window of the metric <name>.p<k>_mean",
                   std::vector<double>{})},
-    [](const ProbeSpec& s, const Case& c) -> std::unique_ptr<Probe> { return std::make_unique<Pressure>(s, c); }};
+    [](const TypedTable& s, const Case& c) -> std::unique_ptr<Probe> { return std::make_unique<Pressure>(s, c); }};
 const ProbeType kImpactPressure{
     "impact_pressure",
     "dam-break wall pressure p* = p/(rho0 g H) against t* = t sqrt(g/H) at one wall point (placed as for "
@@ -532,7 +532,9 @@ const ProbeType kImpactPressure{
                   std::vector<double>{3.5, 5.2}),
      optional_key("second_peak", ParamKind::vector, "-", "[t0*, t1*] searched for the second peak",
                   std::vector<double>{5.4, 6.4})},
-    [](const ProbeSpec& s, const Case& c) -> std::unique_ptr<Probe> { return std::make_unique<ImpactPressure>(s, c); }};
+    [](const TypedTable& s, const Case& c) -> std::unique_ptr<Probe> {
+      return std::make_unique<ImpactPressure>(s, c);
+    }};
 const Registrar<ProbeType> reg_pressure{kPressure}, reg_impact_pressure{kImpactPressure};
 }  // namespace
 

@@ -4,14 +4,14 @@
 
 #include <fmt/format.h>
 
-#include "io/case_file.hpp"
+#include "model/case_error.hpp"
 #include "probes/probe_types.hpp"
 
 namespace nappe {
 
 // The type's factory, from its declaration (probes/probe_types.hpp); the case reader has
 // checked the type's name.
-std::unique_ptr<Probe> make_probe(const ProbeSpec& spec, const Case& c) {
+std::unique_ptr<Probe> make_probe(const TypedTable& spec, const Case& c) {
   const ProbeType* t = probe_types().find(spec.type);
   if (!t) throw std::logic_error("probe type not in the registry: " + spec.type);
   return t->make(spec, c);

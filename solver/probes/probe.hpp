@@ -9,10 +9,10 @@
 
 #include "boundaries/mass_ledger.hpp"
 #include "geometry/scene.hpp"
-#include "io/case.hpp"
+#include "model/case.hpp"
 #include "particles/neighbour_grid.hpp"
+#include "physics/scheme.hpp"
 #include "physics/tait_eos.hpp"
-#include "scheme.hpp"
 
 namespace nappe {
 
@@ -32,7 +32,7 @@ struct ProbeContext {
 
 class Probe {
  public:
-  explicit Probe(ProbeSpec spec) : spec_(std::move(spec)) {}
+  explicit Probe(TypedTable spec) : spec_(std::move(spec)) {}
   virtual ~Probe() = default;
   const std::string& name() const { return spec_.name; }
   virtual std::vector<std::string> columns() const { return {}; }
@@ -48,10 +48,10 @@ class Probe {
   virtual void load_state(const std::vector<double>& /*state*/) {}
 
  protected:
-  ProbeSpec spec_;
+  TypedTable spec_;
 };
 
-std::unique_ptr<Probe> make_probe(const ProbeSpec& spec, const Case& c);
+std::unique_ptr<Probe> make_probe(const TypedTable& spec, const Case& c);
 
 // Each probe's own checks of its keys (its type's factory), when the case is read, so that
 // `nappe check` refuses what `nappe run` would; a factory's CaseError gets the file and the

@@ -121,8 +121,8 @@ class SteadyNappeProfile final : public Probe {
 };
 
 namespace {
-// x_max > x_min, window > 0 and the rows it keeps are checked with the case (io/case_validation.cpp).
-std::unique_ptr<Probe> make(const ProbeSpec& s, const Case&) { return std::make_unique<SteadyNappeProfile>(s); }
+// x_max > x_min, window > 0 and the rows it keeps are checked with the case (input/case_validation.cpp).
+std::unique_ptr<Probe> make(const TypedTable& s, const Case&) { return std::make_unique<SteadyNappeProfile>(s); }
 
 const ProbeType kType{
     "steady_nappe_profile",

@@ -145,7 +145,7 @@ const ProbeType kType{
                   "the decay rate and mean rms speed are fitted after this time (capped at t_end/2)", 1.0),
      optional_key("band", ParamKind::number, "-", "width of the corner, wall and surface bands in dx", 3.0),
      optional_key("box", ParamKind::number, "m", "side of the boxes of the coarse rms speed", 0.1)},
-    [](const ProbeSpec& s, const Case&) -> std::unique_ptr<Probe> { return std::make_unique<StillWater>(s); }};
+    [](const TypedTable& s, const Case&) -> std::unique_ptr<Probe> { return std::make_unique<StillWater>(s); }};
 const Registrar<ProbeType> reg{kType};
 }  // namespace
 

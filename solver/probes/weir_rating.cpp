@@ -20,8 +20,8 @@
 
 #include <fmt/format.h>
 
-#include "io/case_file.hpp"
 #include "io/checked_file.hpp"
+#include "model/case_error.hpp"
 #include "probes/measures.hpp"
 #include "probes/probe_types.hpp"
 #include "probes/probes.hpp"
@@ -112,7 +112,7 @@ class WeirRating final : public Probe {
 };
 
 namespace {
-std::unique_ptr<Probe> make(const ProbeSpec& s, const Case&) {
+std::unique_ptr<Probe> make(const TypedTable& s, const Case&) {
   const auto r = s.get_vec("reservoir");
   if (r.size() != 2 || !(r[1] > r[0]))
     throw CaseError(fmt::format("probe '{}' (weir_rating): key 'reservoir': expected [x0, x1] with x1 > x0", s.name));

@@ -14,10 +14,10 @@
 
 #include <fmt/format.h>
 
-#include "io/case_file.hpp"
+#include "input/case_file.hpp"
+#include "input/input_file.hpp"
 #include "io/checked_file.hpp"
 #include "io/fnv1a.hpp"
-#include "io/input_file.hpp"
 
 namespace nappe {
 

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "boundaries/mass_ledger.hpp"
-#include "io/case.hpp"
+#include "model/case.hpp"
 #include "particles/particles.hpp"
 
 namespace nappe {

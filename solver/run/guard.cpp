@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "particles/thread_team.hpp"
+#include "exec/thread_team.hpp"
 
 namespace nappe {
 

@@ -13,8 +13,8 @@
 #include <fmt/format.h>
 
 #include "geometry/scene.hpp"
-#include "io/case_file.hpp"
 #include "io/limits.hpp"
+#include "model/case_error.hpp"
 
 namespace nappe {
 

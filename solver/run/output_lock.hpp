@@ -6,7 +6,7 @@
 // kill -9). A second run into a folder in use is refused, not interleaved with the first.
 #include <string>
 
-#include "io/case.hpp"
+#include "model/case.hpp"
 
 namespace nappe {
 

@@ -1,5 +1,5 @@
 #pragma once
-// The phases' times of a run (run/phase_clock.hpp) for summary.json: over the
+// The phases' times of a run (exec/phase_clock.hpp) for summary.json: over the
 // whole run, and over its first and its last fifth of simulated time, each with
 // the particle updates per CPU-second in it, so that a cost that grows as the
 // flow develops shows where it grows: the loop thread's CPU time by phase, the pairs
@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "exec/phase_clock.hpp"
 #include "particles/neighbour_grid.hpp"
 #include "particles/particles.hpp"
-#include "run/phase_clock.hpp"
 
 namespace nappe {
 

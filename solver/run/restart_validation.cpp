@@ -7,9 +7,9 @@
 
 #include <fmt/format.h>
 
-#include "io/case_file.hpp"
+#include "input/input_file.hpp"
 #include "io/fnv1a.hpp"
-#include "io/input_file.hpp"
+#include "model/case_error.hpp"
 
 namespace nappe {
 

@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "geometry/scene.hpp"
-#include "io/case.hpp"
+#include "model/case.hpp"
 #include "run/checkpoint.hpp"
 
 namespace nappe {

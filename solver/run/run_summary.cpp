@@ -9,8 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "input/case_file.hpp"
 #include "integrators/integrator.hpp"
-#include "io/case_file.hpp"
 #include "io/checked_file.hpp"
 #include "run/fluid_loss.hpp"
 #include "version.hpp"

@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/case.hpp"
+#include "model/case.hpp"
 #include "probes/probe.hpp"
 #include "run/checkpoint.hpp"
 #include "run/run_status.hpp"

@@ -18,13 +18,13 @@
 #include <nlohmann/json.hpp>
 
 #include "boundaries/open_boundary.hpp"
+#include "exec/thread_team.hpp"
 #include "geometry/scene.hpp"
 #include "integrators/integrator.hpp"
-#include "io/case_file.hpp"
 #include "io/checked_file.hpp"
 #include "io/vtk_writer.hpp"
+#include "model/case_error.hpp"
 #include "particles/neighbour_grid.hpp"
-#include "particles/thread_team.hpp"
 #include "physics/rates.hpp"
 #include "probes/probe.hpp"
 #include "run/checkpoint.hpp"

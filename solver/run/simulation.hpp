@@ -2,7 +2,7 @@
 // The time loop: neighbour grid -> rates -> integrator step -> guard -> probes and writers.
 #include <string>
 
-#include "io/case.hpp"
+#include "model/case.hpp"
 #include "run/run_status.hpp"
 
 namespace nappe {

@@ -5,12 +5,12 @@
 
 #include <fmt/format.h>
 
-#include "io/case_file.hpp"
+#include "model/case_error.hpp"
 
 namespace nappe {
 
 SteadyMonitor::SteadyMonitor(const Case& c, const std::vector<std::string>& header)
-    : Probe(ProbeSpec{"steady", "steady", {}, {}}), spec_(c.steady) {
+    : Probe(TypedTable{"steady", "steady", {}, {}}), spec_(c.steady) {
   for (const auto& m : spec_.metrics) {
     const auto it = std::find(header.begin(), header.end(), m);
     if (it == header.end()) {

@@ -12,7 +12,7 @@
 #include <map>
 #include <vector>
 
-#include "geometry/polygon.hpp"
+#include "model/polygon.hpp"
 #include "particles/particles.hpp"
 
 namespace nappe {

@@ -9,7 +9,7 @@
 
 namespace nappe {
 
-OutcomeMonitor::OutcomeMonitor(const Case& c) : Probe(ProbeSpec{"outcome", "outcome", {}, {}}), limits_(c.outcome) {
+OutcomeMonitor::OutcomeMonitor(const Case& c) : Probe(TypedTable{"outcome", "outcome", {}, {}}), limits_(c.outcome) {
   const double u = c.effective_u_max();
   e_ref_ = 0.5 * u * u;
   p_ref_ = c.rho0 * e_ref_;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "particles/thread_team.hpp"
+#include "exec/thread_team.hpp"
 
 namespace nappe {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <vector>
 
+#include "exec/thread_team.hpp"
 #include "kernels/kernels.hpp"
-#include "particles/thread_team.hpp"
 
 namespace nappe {
 

@@ -10,8 +10,8 @@
 
 #include "particles/neighbour_grid.hpp"
 #include "particles/particles.hpp"
+#include "physics/scheme.hpp"
 #include "physics/tait_eos.hpp"
-#include "scheme.hpp"
 
 namespace nappe {
 

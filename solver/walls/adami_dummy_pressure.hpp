@@ -8,10 +8,10 @@
 // of every right-hand-side evaluation.
 #include <algorithm>
 
+#include "exec/thread_team.hpp"
 #include "particles/neighbour_grid.hpp"
-#include "particles/thread_team.hpp"
+#include "physics/scheme.hpp"
 #include "physics/tait_eos.hpp"
-#include "scheme.hpp"
 
 namespace nappe {
 
@@ -48,5 +48,16 @@ void adami_wall_pressure(Particles& ps, const NeighbourGrid& grid, const K& kern
     ps.rho[s] = den > 0.0 ? eos.tait_density(ps_) : eos.rho0;
   });
 }
+
+// The wall-state pass of a contact policy whose dummy particles carry this pressure
+// (physics/pair_loop.hpp calls it before the pair loop): a policy derives from it.
+struct AdamiWallState {
+  static constexpr bool computes_state = true;
+  template <class K>
+  static void wall_state(Particles& ps, const NeighbourGrid& grid, const K& kern, const SchemeParams& sp,
+                         const TaitEOS& eos, const std::vector<double>& V) {
+    adami_wall_pressure(ps, grid, kern, sp, eos, V);
+  }
+};
 
 }  // namespace nappe

@@ -1,13 +1,14 @@
 // Dummy particles of Adami, Hu & Adams (2012): the wall layers carry the pressure extrapolated
 // from the fluid (walls/adami_dummy_pressure.hpp) and enter the SPH sums; no extra force.
 #include "physics/pair_loop.hpp"
+#include "walls/adami_dummy_pressure.hpp"
 #include "walls/wall_model.hpp"
 
 namespace nappe {
 namespace {
 
-struct DummyWall {
-  static constexpr bool in_sums = true, evolves = false, adami_pressure = true;
+struct DummyWall : AdamiWallState {
+  static constexpr bool in_sums = true, evolves = false;
   explicit DummyWall(const SchemeParams&) {}
   void contact(Kind, double, double, double, PairSums&) const {}
 };

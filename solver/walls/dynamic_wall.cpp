@@ -8,7 +8,7 @@ namespace nappe {
 namespace {
 
 struct DynamicWall {
-  static constexpr bool in_sums = true, evolves = true, adami_pressure = false;
+  static constexpr bool in_sums = true, evolves = true, computes_state = false;
   explicit DynamicWall(const SchemeParams&) {}
   void contact(Kind, double, double, double, PairSums&) const {}
 };

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "physics/pair_loop.hpp"
+#include "walls/adami_dummy_pressure.hpp"
 #include "walls/interface_layer_repulsion.hpp"
 #include "walls/wall_model.hpp"
 
@@ -11,8 +12,8 @@ namespace {
 
 extern const WallModel kHybrid;
 
-struct HybridWall {
-  static constexpr bool in_sums = true, evolves = false, adami_pressure = true;
+struct HybridWall : AdamiWallState {
+  static constexpr bool in_sums = true, evolves = false;
   InterfaceLayerRepulsion repulsion;
   // K = coefficient * b0 gamma / rho0 (eq. 11), b0 = rho0 c0^2 / gamma (eq. 4).
   explicit HybridWall(const SchemeParams& sp)
@@ -31,9 +32,9 @@ const WallModel kHybrid{
     .name = "hybrid",
     .doc = "the paper's hybrid wall: dummy layers with Adami pressure plus a soft repulsive interface layer",
     .is_default = true,
-    .params = {{"repulsion_coefficient", "-", 0.01, 0, 100, false,
-                "hybrid wall: K = coefficient * b0 gamma / rho0 (eq. 11)"},
-               {"repulsion_range", "-", 1.5, 0, 3, true, "hybrid wall: k_s, range of Psi in h"}},
+    .params = {number_key("repulsion_coefficient", "-", 0.01, 0, 100, false,
+                          "hybrid wall: K = coefficient * b0 gamma / rho0 (eq. 11)"),
+               number_key("repulsion_range", "-", 1.5, 0, 3, true, "hybrid wall: k_s, range of Psi in h")},
     .evaluate = &evaluate_rates_with<HybridWall>,
     .update_wall_state = &update_wall_state_with<HybridWall>,
 };

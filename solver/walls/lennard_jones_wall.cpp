@@ -2,7 +2,6 @@
 // boundary particles that push the fluid and stay out of the SPH sums.
 #include <limits>
 
-#include "io/case.hpp"
 #include "physics/pair_loop.hpp"
 #include "walls/lennard_jones_monaghan1994.hpp"
 #include "walls/wall_model.hpp"
@@ -13,7 +12,7 @@ namespace {
 extern const WallModel kLennardJones;
 
 struct LennardJones {
-  static constexpr bool in_sums = false, evolves = false, adami_pressure = false;
+  static constexpr bool in_sums = false, evolves = false, computes_state = false;
   LennardJonesWall lj;
   // D = coefficient * g * H (Monaghan 1994: D = 5 g H), r0 = the initial spacing.
   explicit LennardJones(const SchemeParams& sp)
@@ -27,16 +26,16 @@ struct LennardJones {
 };
 
 // lj_height = 0: the water height.
-void resolve(const Case& c, WallParams& p) {
-  if (!(p["lj_height"] > 0)) p["lj_height"] = c.water_height();
+void resolve(const WallScene& scene, WallParams& p) {
+  if (!(p["lj_height"] > 0)) p["lj_height"] = scene.water_height;
 }
 
 const WallModel kLennardJones{
     .name = "lennard_jones",
     .doc = "Lennard-Jones repulsive boundary particles (Monaghan 1994), outside the SPH sums",
-    .params = {{"lj_coefficient", "-", 5.0, 0, 1000, false, "lennard_jones: D = coefficient * g * H"},
-               {"lj_height", "m", 0.0, 0, std::numeric_limits<double>::infinity(), false,
-                "lennard_jones: H; 0: the water height"}},
+    .params = {number_key("lj_coefficient", "-", 5.0, 0, 1000, false, "lennard_jones: D = coefficient * g * H"),
+               number_key("lj_height", "m", 0.0, 0, std::numeric_limits<double>::infinity(), false,
+                          "lennard_jones: H; 0: the water height")},
     .dummy_layers = false,
     .resolve = &resolve,
     .evaluate = &evaluate_rates_with<LennardJones>,

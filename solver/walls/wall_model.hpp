@@ -9,26 +9,31 @@
 #include <string_view>
 #include <vector>
 
+#include "key_decl.hpp"
+#include "physics/scheme.hpp"
 #include "registry.hpp"
-#include "scheme.hpp"
 
 namespace nappe {
 
-struct Case;
 struct Particles;
 class NeighbourGrid;
 struct TaitEOS;
 struct StageFields;
 struct Rates;
 
+// What a wall's "0: ..." defaults may depend on: numbers of the scene, not the case file.
+struct WallScene {
+  double water_height = 0;  // H: top of the water minus its lowest point (m)
+};
+
 struct WallModel {
   std::string name, doc;
   bool is_default = false;
-  std::vector<ParamDecl> params;  // keys of the [wall] table this wall reads
+  std::vector<KeyDecl> params;    // keys of the [wall] table this wall reads
   bool dummy_layers = true;       // dummy layers behind the interface layer (false: the interface layer only)
   bool evolving_density = false;  // wall density follows continuity from a hydrostatic start (else rho0)
-  // Gives the "0: ..." defaults of this wall's keys their value from the case (may be null).
-  void (*resolve)(const Case&, WallParams&) = nullptr;
+  // Gives the "0: ..." defaults of this wall's keys their value from the scene (may be null).
+  void (*resolve)(const WallScene&, WallParams&) = nullptr;
   // The right-hand side with this wall (physics/rates.hpp evaluate_rates), and the wall state alone.
   std::uint64_t (*evaluate)(Particles&, const NeighbourGrid&, const SchemeParams&, const TaitEOS&, StageFields&,
                             Rates&) = nullptr;

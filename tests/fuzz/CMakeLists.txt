@@ -15,8 +15,6 @@ find_package(tomlplusplus REQUIRED)
 set(root ${CMAKE_CURRENT_SOURCE_DIR}/../../solver)
 file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${root}/*.cpp)
 list(FILTER sources EXCLUDE REGEX "/solver/(app|run|harness|fv)/")
-# The one file of run/ every solver source needs: the phase clock the pair loop reports to.
-list(APPEND sources ${root}/run/phase_clock.cpp)
 add_executable(fuzz_case fuzz_case.cpp ${sources})
 # The restart reader and its validation: the two files of run/ it needs.
 add_executable(fuzz_restart fuzz_restart.cpp ${sources} ${root}/run/checkpoint.cpp ${root}/run/restart_validation.cpp)

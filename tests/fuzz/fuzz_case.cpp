@@ -15,7 +15,7 @@
 #include <string>
 
 #include "geometry/scene.hpp"
-#include "io/case_file.hpp"
+#include "input/case_file.hpp"
 #include "particles/neighbour_grid.hpp"
 #include "probes/probe.hpp"
 

@@ -22,7 +22,7 @@
 #include <unistd.h>
 
 #include "geometry/scene.hpp"
-#include "io/case_file.hpp"
+#include "input/case_file.hpp"
 #include "io/fnv1a.hpp"
 #include "run/checkpoint.hpp"
 #include "run/restart_validation.hpp"

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""reports/fv/compare.py on tiny runs: a 0.05 s SPH weir (run here) against the FV pipeline
-test's run folder; every figure is drawn and the text names every quantity. Exit 77 (skip)
-when the FV run folder is missing (OpenFOAM not installed).
-    check_compare.py NAPPE FV_RUN OUT
+"""nappe_report.fv.compare (reports/nappe_report/fv/compare.py) on tiny runs: a 0.05 s SPH weir
+(run here) against the FV pipeline test's run folder; every figure is drawn and the text names
+every quantity. Exit 77 (skip) when the FV run folder is missing (OpenFOAM not installed).
+    PYTHONPATH=reports check_compare.py NAPPE FV_RUN OUT   (tests.cmake sets PYTHONPATH)
 """
 import json
 import os
@@ -10,9 +10,7 @@ import shutil
 import subprocess
 import sys
 
-here = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(here, "..", "..", "reports", "fv"))
-import compare  # noqa: E402
+from nappe_report.fv import compare
 
 nappe, fv, out = sys.argv[1:4]
 if not os.path.exists(os.path.join(fv, "summary.json")):

@@ -13,7 +13,7 @@
 #include "fv/measure.hpp"
 #include "fv/plan.hpp"
 #include "fv/results.hpp"
-#include "io/case_file.hpp"
+#include "input/case_file.hpp"
 
 namespace fs = std::filesystem;
 using namespace nappe;

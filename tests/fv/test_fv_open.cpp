@@ -13,7 +13,7 @@
 #include "fv/grid.hpp"
 #include "fv/plan.hpp"
 #include "fv/weir_series.hpp"
-#include "io/case_file.hpp"
+#include "input/case_file.hpp"
 
 namespace fs = std::filesystem;
 using namespace nappe;

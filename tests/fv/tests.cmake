@@ -35,7 +35,7 @@ add_test(NAME fv.compare
          COMMAND ${NAPPE_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_compare.py $<TARGET_FILE:nappe>
                  ${CMAKE_BINARY_DIR}/runs-ctest/fv_weir_pipeline ${CMAKE_BINARY_DIR}/runs-ctest/fv_compare)
 set_tests_properties(fv.compare PROPERTIES LABELS "fast;fv" TIMEOUT 120 SKIP_RETURN_CODE 77
-                     FIXTURES_REQUIRED fv_weir_run)
+                     FIXTURES_REQUIRED fv_weir_run ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/reports")
 
 # The steady weir's FV side: the coarse pipeline (2 cm, ~20 s) in the fast suite, and the rating
 # study's middle head (h0/w = 0.5, dx = 7.5 mm, h0/dx = 20; about 20-30 CPU-minutes) nightly.

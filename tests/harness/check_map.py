@@ -2,12 +2,12 @@
 """Checks a stability map's study folder (tests/harness/map_fast.toml): every cell holds an
 outcome verdict of the allowed set; a failed cell names the time and place its outcome was first
 seen; each cell equals its run's summary.json "outcome" verdict; the report's grid, sentence and
-table (reports/nappe_report/maps.py) are computed from it and a figure is drawn."""
+table (reports/nappe_report/maps.py) are computed from it and a figure is drawn.
+    PYTHONPATH=reports /usr/bin/python3 tests/harness/check_map.py STUDY_FOLDER   (tests.cmake sets it)"""
 import os
 import sys
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "reports"))
-import matplotlib  # noqa: E402
+import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402

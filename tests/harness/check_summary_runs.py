@@ -4,18 +4,22 @@ targets from the run at the case's own dx and t_end; coarse checks from the fast
 also when a study has runs closer to the case's spacing (issue 15: with the nightly's weir
 study at 1.5 cm, the weir's coarse checks were read from that study run, not from the fast
 test's 2 cm, 0.5 s run; the tank's from H/dx = 15 instead of its fast test at H/dx = 30), and not
-from a reliability test's shorter scratch run of the same case nested below build/runs-ctest."""
-import os
+from a reliability test's shorter scratch run of the same case nested below build/runs-ctest.
+The case's wall is the case file's, else the solver's default as the runs state it (summary.json
+scheme_families, default first), never a name the report keeps.
+    PYTHONPATH=reports /usr/bin/python3 tests/harness/check_summary_runs.py   (tests.cmake sets it)"""
 import sys
 from types import SimpleNamespace
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "reports"))
-from nappe_report import checks  # noqa: E402
+from nappe_report import checks
+
+WALLS = ["hybrid", "dummy", "dynamic", "lennard_jones"]  # summary.json scheme_families.wall, default first
 
 
-def run(name, dx, t_end, study=False, wall="hybrid", top_level=True):
+def run(name, dx, t_end, study=False, wall="hybrid", top_level=True, walls=WALLS):
     return SimpleNamespace(name=name, status="completed", dx=dx, summary={"t_end": t_end}, top_level=top_level,
-                           inputs={"hash": "x"} if study else None, scheme=lambda k, w=wall: w if k == "wall" else "")
+                           inputs={"hash": "x"} if study else None, scheme=lambda k, w=wall: w if k == "wall" else "",
+                           family=lambda k, f=walls: f if k == "wall" else [])
 
 
 def ctx(dx, t_end, runs):
@@ -53,6 +57,15 @@ expect("front", picked(ctx(0.00365, 0.78, [run("dam_break_front_fast", 0.0073, 0
                                             run("dam_break_front", 0.00365, 0.78)] +
                            [run(f"study {d}", d, 0.78, study=True) for d in (0.0146, 0.0073, 0.00365)]))[1],
        "dam_break_front_fast")
+# The default wall comes from the runs: a solver whose default is "dummy" has the dummy run as the
+# tank's target and coarse run; the case file's scheme.wall comes before it.
+other = ["dummy", "hybrid"]
+tank_other = [run("hydrostatic_tank_hybrid", 0.02, 2.0, walls=other),
+              run("hydrostatic_tank_dummy", 0.02, 2.0, wall="dummy", walls=other)]
+expect("tank, the runs' default wall", picked(ctx(0.02, 2.0, tank_other)), ("hydrostatic_tank_dummy",) * 2)
+own = ctx(0.02, 2.0, tank_other)
+own.case_file["scheme"] = {"wall": "hybrid"}
+expect("tank, the case file's wall", picked(own), ("hydrostatic_tank_hybrid",) * 2)
 for f in failures:
     print("FAIL:", f)
 print("PASS" if not failures else f"{len(failures)} failed")

@@ -63,7 +63,8 @@ add_test(NAME map_fast.run
 set_tests_properties(map_fast.run PROPERTIES LABELS "fast;study" TIMEOUT 300 FIXTURES_SETUP map_fast
                      ENVIRONMENT "OMP_WAIT_POLICY=passive")
 add_test(NAME map_fast.check COMMAND ${NAPPE_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_map.py ${CMAKE_BINARY_DIR}/map-fast)
-set_tests_properties(map_fast.check PROPERTIES LABELS "fast;study" TIMEOUT 120 FIXTURES_REQUIRED map_fast)
+set_tests_properties(map_fast.check PROPERTIES LABELS "fast;study" TIMEOUT 120 FIXTURES_REQUIRED map_fast
+                     ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/reports")
 
 # The commit the binary names is the one it was built from (cmake/version.cmake at every build).
 add_test(NAME harness.version_commit
@@ -74,4 +75,5 @@ set_tests_properties(harness.version_commit PROPERTIES LABELS "fast;harness" TIM
 # The runs the report's summary reads its two lists from: the targets from the case's own dx and
 # t_end, the coarse checks from the fast test's run, not from a study's run nearer the case's dx.
 add_test(NAME report.summary_runs COMMAND ${NAPPE_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_summary_runs.py)
-set_tests_properties(report.summary_runs PROPERTIES LABELS "fast;report" TIMEOUT 60)
+set_tests_properties(report.summary_runs PROPERTIES LABELS "fast;report" TIMEOUT 60
+                     ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/reports")

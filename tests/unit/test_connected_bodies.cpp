@@ -8,7 +8,7 @@
 #include <algorithm>
 
 #include "geometry/scene.hpp"
-#include "io/case.hpp"
+#include "model/case.hpp"
 #include "particles/neighbour_grid.hpp"
 #include "probes/connected_bodies.hpp"
 

@@ -25,7 +25,7 @@
 #include <type_traits>
 
 #include "kernels/kernels.hpp"
-#include "scheme.hpp"
+#include "physics/scheme.hpp"
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "geometry/scene.hpp"
-#include "io/case.hpp"
+#include "model/case.hpp"
 #include "particles/neighbour_grid.hpp"
 #include "probes/measures.hpp"
 

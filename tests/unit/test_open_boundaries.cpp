@@ -11,7 +11,7 @@
 #include <set>
 
 #include "boundaries/open_boundary.hpp"
-#include "io/case_file.hpp"
+#include "input/case_file.hpp"
 #include "run/checkpoint.hpp"
 #include "run/steady_state.hpp"
 

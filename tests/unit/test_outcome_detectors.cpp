@@ -17,7 +17,7 @@
 #include <cmath>
 
 #include "geometry/scene.hpp"
-#include "io/case.hpp"
+#include "model/case.hpp"
 #include "particles/neighbour_grid.hpp"
 #include "stability/energy_growth.hpp"
 #include "stability/leak_tracker.hpp"
@@ -191,7 +191,7 @@ TEST(OutcomeDetectors, MonitorEnergyGrowthAtTheTimeAndPlaceItGrew) {
 // velocities are not an energy_growth, which is not watched there.
 TEST(OutcomeDetectors, MonitorOpenSystemDoesNotWatchEnergy) {
   TinyRun run;
-  run.c.boundaries.push_back(ProbeSpec{"sink", "tailwater", {}, {}});
+  run.c.boundaries.push_back(TypedTable{"sink", "tailwater", {}, {}});
   Particles& ps = run.scene.particles;
   OutcomeMonitor m(run.c);
   std::vector<double> row;

@@ -1,4 +1,4 @@
-// The run's thread team (particles/thread_team.hpp): every chunk of a loop runs once at every
+// The run's thread team (exec/thread_team.hpp): every chunk of a loop runs once at every
 // thread count, a loop's chunks are fixed by the loop alone, reductions combine the chunks in
 // chunk order, a loop inside a chunk runs on its caller, and the team follows the thread count
 // up and down.
@@ -9,7 +9,7 @@
 #include <numeric>
 #include <vector>
 
-#include "particles/thread_team.hpp"
+#include "exec/thread_team.hpp"
 
 namespace {
 

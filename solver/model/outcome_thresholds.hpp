@@ -1,6 +1,6 @@
 #pragma once
 // The stated thresholds of the outcome detectors (stability/outcome_monitor), case-file table
-// [outcome] (io/case_file; `nappe keys` lists them). Scales: p_ref = rho0 U_max^2 / 2 (= rho0 g H
+// [outcome] (input/case_file; `nappe keys` lists them). Scales: p_ref = rho0 U_max^2 / 2 (= rho0 g H
 // with the default U_max = sqrt(2 g H)), e_ref = U_max^2 / 2 (= g H), Delta the particle spacing.
 // How the defaults were set (dam break at H/dx = 12, to just past the impact, the paper's scheme
 // unless named): the pressure noise of Rusanov diffusion peaks at 0.37 p_ref at the impact, that

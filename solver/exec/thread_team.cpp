@@ -3,7 +3,7 @@
 // number of chunks) in one atomic word; a thread takes a chunk by advancing the ticket of the
 // loop it was woken for, so a late thread finds the loop taken or gone and takes nothing. The
 // caller takes chunks too, then waits until every chunk taken has returned.
-#include "particles/thread_team.hpp"
+#include "exec/thread_team.hpp"
 
 #include <immintrin.h>
 #include <sched.h>

@@ -1,11 +1,11 @@
-#include "probes/probe_types.hpp"
+#include "key_decl.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 namespace nappe {
 
-std::string default_text(const ProbeKey& k) {
+std::string default_text(const KeyDecl& k) {
   if (k.required) return "required";
   if (!k.default_value) return "-";
   std::string d;

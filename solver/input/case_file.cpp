@@ -1,4 +1,4 @@
-#include "io/case_file.hpp"
+#include "input/case_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,10 +16,10 @@
 #include <toml++/toml.h>
 
 #include "boundaries/open_boundary.hpp"
+#include "input/case_reader.hpp"
+#include "input/case_validation.hpp"
+#include "input/input_file.hpp"
 #include "integrators/integrator.hpp"
-#include "io/case_reader.hpp"
-#include "io/case_validation.hpp"
-#include "io/input_file.hpp"
 #include "io/limits.hpp"
 #include "kernels/kernels.hpp"
 #include "probes/probe.hpp"
@@ -89,7 +89,7 @@ const toml::array* array_of_tables(Reader& r, const toml::table& root, const std
 // (probes/probe_types.hpp, boundaries/open_boundary.hpp). `what` names the family in messages.
 template <class Type>
 void read_typed_tables(Reader& r, const toml::table& root, const std::string& table, const Registry<Type>& reg,
-                       const char* what, std::vector<ProbeSpec>& out) {
+                       const char* what, std::vector<TypedTable>& out) {
   auto a = array_of_tables(r, root, table);
   if (!a) return;
   const std::string types = join_names(reg.names());
@@ -97,7 +97,7 @@ void read_typed_tables(Reader& r, const toml::table& root, const std::string& ta
   for (const auto& e : *a) {
     const auto& t = *e.as_table();
     const std::string prefix = fmt::format("{}[{}].", table, idx++);
-    ProbeSpec spec;
+    TypedTable spec;
     std::string type;
     const toml::node* tn = t.get("type");
     if (!tn || !tn->as_string()) r.fail(prefix + "type", tn ? tn : &e, fmt::format("required; one of: {}", types));
@@ -116,7 +116,7 @@ void read_typed_tables(Reader& r, const toml::table& root, const std::string& ta
         spec.name = node.as_string()->get();
         continue;
       }
-      const ProbeKey* pk = nullptr;
+      const KeyDecl* pk = nullptr;
       for (const auto& cand : pt->keys)
         if (cand.name == key) pk = &cand;
       if (!pk) r.fail(prefix + key, &node, fmt::format("unknown key for a '{}' {}; allowed: {}", type, what, allowed));
@@ -377,10 +377,9 @@ void read_scheme(Reader& r, const toml::table& root, Case& c) {
 
   const auto& wa = sub_table(r, root, "wall");
   for (const WallModel* m : wall_models().all())  // each wall's keys, as its file declares them
-    for (const ParamDecl& d : m->params) {
-      double& v = c.wall_params[d.key];
-      v = d.default_value;
-      r.number(wa, "wall.", d.key, v, d.unit.c_str(), d.lo, d.hi, d.lo_open, d.doc);
+    for (const KeyDecl& d : m->params) {
+      double& v = c.wall_params.try_emplace(d.name, d.default_number()).first->second;
+      r.number(wa, "wall.", d.name, v, d.unit.c_str(), d.lo, d.hi, d.lo_open, d.doc);
     }
   r.reject_unknown(wa, "wall.", r.allowed_under("wall."));
 }
@@ -533,7 +532,7 @@ Case parse_case_string(const std::string& text, const std::string& file, const s
     t_end_overridden |= o.rfind("time.t_end=", 0) == 0;
   }
   Case c = read(root, file, nullptr, file_dx);
-  validate_case(c, file, t_end_overridden);  // io/case_validation: counts, name, polygons, solids
+  validate_case(c, file, t_end_overridden);  // input/case_validation: counts, name, polygons, solids
   return c;
 }
 
@@ -553,7 +552,7 @@ std::vector<KeyDoc> key_docs() {
   const auto typed = [&](const char* table, const auto& reg) {  // [[probe]], [[boundary]] keys, by type
     for (const auto* t : reg.all()) {
       docs.push_back({fmt::format("{}.type = {}", table, t->name), "choice", "-", "", "", t->doc});
-      for (const ProbeKey& k : t->keys)
+      for (const KeyDecl& k : t->keys)
         docs.push_back({fmt::format("{}({}).{}", table, t->name, k.name), kKinds[int(k.kind)], k.unit, default_text(k),
                         "", k.doc});
     }

@@ -1,5 +1,5 @@
 #pragma once
-// The case reader's TOML table reader (io/case_file.cpp): every read checks type and range,
+// The case reader's TOML table reader (input/case_file.cpp): every read checks type and range,
 // remembers the key (so that the rest can be reported as unknown) and documents it (KeyDoc),
 // so that the same code reads a case and writes `nappe keys`.
 #include <algorithm>
@@ -14,7 +14,7 @@
 #include <fmt/ranges.h>
 #include <toml++/toml.h>
 
-#include "io/case_file.hpp"
+#include "input/case_file.hpp"
 #include "registry.hpp"
 
 namespace nappe::case_reader {

@@ -14,8 +14,8 @@ import os
 
 import numpy as np
 
-from nappe_report.data import Run, read_csv, shown
-from nappe_report.document import NotRun, cm
+from ..data import Run, read_csv, shown
+from ..document import NotRun, cm
 
 TITLE = "Steady sharp-crested weir: rating curve (inlet q, sink downstream)"
 INTRO = ("A channel fed by an inlet of prescribed discharge q, the paper's plate (w = 0.3 m) and a sink "

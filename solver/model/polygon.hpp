@@ -26,6 +26,12 @@ struct Polygon {
   void bounds(double& x0, double& y0, double& x1, double& y1) const;
 };
 
+// An axis-aligned rectangle, [x0, x1) x [y0, y1).
+struct Rect {
+  double x0, y0, x1, y1;
+  bool contains(double x, double y) const { return x >= x0 && x < x1 && y >= y0 && y < y1; }
+};
+
 // Distance from point p to segment a-b.
 double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b);
 // Whether segments p-q and a-b cross (proper or touching).

@@ -11,38 +11,16 @@ import os
 
 import numpy as np
 
-from nappe_report.data import read_csv, read_json, read_toml, shown
-from nappe_report.document import NotRun
-from nappe_report.plots import draw_scene
+from ..data import read_csv, read_json, shown
+from ..document import NotRun
+from ..plots import draw_scene
+from ..weir_data import paper_figures, rehbock_curve, snapshot_times, weir_probe
 
 from .snapshots import snapshot_series
 
 TITLE = "Sharp-crested weir (Mahdavi & Khorshidi)"
 INTRO = ("Water at rest in a reservoir 2.4 m \u00d7 0.6 m released over a plate 0.3 m high; the paper's "
          "figures at t \u2248 1 s (validation/weir/paper.toml) are drawn beside this run's.")
-# validation/weir/paper.toml, for the scripts that are given a run folder only
-PAPER_FILE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "validation", "weir", "paper.toml")
-
-
-def weir_probe(case):
-    """The weir_rating probe's table of a case (a resolved case.toml as a dict), {} if none."""
-    return next((p for p in case.get("probe", []) if p.get("type") == "weir_rating"), {})
-
-
-def paper_figures(path=PAPER_FILE):
-    """The paper's published figures ({"t", "sph": {...}, "fv": {...}}); {} when the file is missing."""
-    return (read_toml(path) if path else None) or {}
-
-
-def snapshot_times(run):
-    """The paper's snapshot times: the case file's time.snapshot_times."""
-    return run.case.get("time", {}).get("snapshot_times") or []
-
-
-def rehbock_curve(run):
-    """(h0, q) of Rehbock's curve as the solver wrote it (rehbock_curve.csv), or None."""
-    d = read_csv(run.file("rehbock_curve.csv") or "")
-    return (d["h0"], d["q_rehbock"]) if d else None
 
 
 def paper_summary(paper, q_reference):
@@ -223,7 +201,7 @@ def fmt_s(v):
 
 
 def fv_against_sph(ctx, run):
-    """SPH against the finite-volume runs (reports/fv/compare.py), when the report is given them:
+    """SPH against the finite-volume runs (nappe_report/fv/compare.py), when the report is given them:
     the 1 s run against the case's run (the paper's figures 3-9 side by side), and the 10 s run
     against the longest SPH weir run (the reservoir pressure at 10 s)."""
     compare_pair(ctx, run, ctx.options.get("fv_run"), "fv", "SPH against finite volumes",
@@ -243,7 +221,7 @@ def compare_pair(ctx, run, fv, tag, what, how):
         ctx.not_run(what, f"no FV run given ({how})")
         return
     try:
-        from fv import compare
+        from ..fv import compare
         # The paper's times that both runs reached (a short FV run, such as the fast pipeline
         # test's, is compared at its own end).
         reached = min(run.summary.get("t_end", 0.0), (read_json(os.path.join(fv, "summary.json")) or {}).get("t_end", 0.0))

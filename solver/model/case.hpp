@@ -1,6 +1,7 @@
 #pragma once
-// A case, validated and with every default filled in (SI units). Built from a TOML file by
-// io/case_file; everything downstream reads this, never the file.
+// A case, validated and with every default filled in (SI units): the model every room above
+// the physics reads. Built from a TOML file by input/case_file; everything downstream reads
+// this, never the file.
 #include <array>
 #include <map>
 #include <string>
@@ -8,14 +9,12 @@
 #include <variant>
 #include <vector>
 
-#include "geometry/polygon.hpp"
-#include "scheme.hpp"
-#include "stability/thresholds.hpp"
+#include "key_decl.hpp"
+#include "model/outcome_thresholds.hpp"
+#include "model/polygon.hpp"
+#include "physics/scheme.hpp"
 
 namespace nappe {
-
-using ParamValue = std::variant<double, std::string, std::vector<double>, bool>;
-using ParamMap = std::map<std::string, ParamValue>;
 
 struct SolidRegion {
   std::string name;
@@ -34,7 +33,10 @@ struct WaterRegion {
   InitialPressure initial_pressure = InitialPressure::hydrostatic;
 };
 
-struct ProbeSpec {
+// A [[probe]] or [[boundary]] table as the case gives it: its type, its name and its keys,
+// validated against the keys its type declares (probes/probe_types.hpp,
+// boundaries/open_boundary.hpp).
+struct TypedTable {
   std::string type, name;
   ParamMap params;    // as the case file gives them, validated against the probe type's keys
   ParamMap defaults;  // the type's declared defaults (probes/probe_types.hpp)
@@ -53,6 +55,9 @@ struct ProbeSpec {
  private:
   const ParamValue& value(const std::string& k) const;
 };
+
+// A table's `rect = [x0, y0, x1, y1]` (an open boundary's region).
+Rect rect_of(const TypedTable& spec);
 
 // Which set of runs a check belongs to (the report lists them apart):
 //   target: the case's own spacing, its figure of merit; evaluated only at the case file's dx
@@ -115,13 +120,13 @@ struct Case {
   bool domain_auto = true;
   // [guard]
   double max_density_deviation = 0.3;  // |rho/rho0 - 1| above this stops the run
-  // [outcome] (stability/thresholds.hpp: the detectors' stated thresholds; they only observe)
+  // [outcome] (model/outcome_thresholds.hpp: the detectors' stated thresholds; they only observe)
   OutcomeThresholds outcome;
 
   std::vector<SolidRegion> solids;
   std::vector<WaterRegion> water;
-  std::vector<ProbeSpec> probes;
-  std::vector<ProbeSpec> boundaries;  // [[boundary]]: open boundaries (boundaries/open_boundary.hpp), same key scheme
+  std::vector<TypedTable> probes;
+  std::vector<TypedTable> boundaries;  // [[boundary]]: open boundaries (boundaries/open_boundary.hpp), same key scheme
   std::vector<CheckSpec> checks;
   SteadySpec steady;
 

@@ -5,9 +5,9 @@ Koshizuka & Oka beside ours (a numerical solution of the same problem: how far t
 methods agree, and how far that one runs from its own experiment), and snapshots."""
 import numpy as np
 
-from nappe_report.context import column
-from nappe_report.data import read_csv
-from nappe_report.document import NotRun
+from ..context import column
+from ..data import read_csv
+from ..document import NotRun
 
 from .snapshots import snapshot_series
 

@@ -19,8 +19,9 @@ paper's figures); `paper` (the paper's figures) defaults to validation/weir/pape
 Rehbock's q and curve are the ones the solver wrote (rating.csv, rehbock_curve.csv); the
 readers are nappe_report.data's.
 
-Run with Debian's Python (/usr/bin/python3: matplotlib, numpy; vtk only for binary .vtp):
-    /usr/bin/python3 reports/fv/compare.py SPH_RUN FV_RUN OUT_DIR
+Run with Debian's Python (/usr/bin/python3: matplotlib, numpy; vtk only for binary .vtp), as a
+module of the nappe_report package (reports/ on the module path):
+    PYTHONPATH=reports /usr/bin/python3 -m nappe_report.fv.compare SPH_RUN FV_RUN OUT_DIR
 """
 import math
 import os
@@ -33,9 +34,13 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection  # noqa: E402
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))  # reports/
-from cases.weir import paper_figures, rehbock_curve, snapshot_times, weir_probe  # noqa: E402
-from nappe_report.data import Run, read_csv, read_vtp  # noqa: E402
+
+from ..data import Run, read_csv, read_vtp  # noqa: E402
+from ..document import FIGURE_STYLE  # noqa: E402
+from ..weir_data import paper_figures, rehbock_curve, snapshot_times, weir_probe  # noqa: E402
+
+# The report's figure style, also when this module runs on its own (python3 -m nappe_report.fv.compare).
+plt.rcParams.update(FIGURE_STYLE)
 
 SPH_STYLE = dict(color="tab:blue", label="SPH")
 FV_STYLE = dict(color="tab:red", label="FV (interFoam)")

@@ -1,4 +1,4 @@
-#include "geometry/polygon.hpp"
+#include "model/polygon.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,8 +2,8 @@
 (shared by the dam-break and weir modules; not a case)."""
 import numpy as np
 
-from nappe_report.document import NotRun
-from nappe_report.plots import draw_scene, scatter_snapshot
+from ..document import NotRun
+from ..plots import draw_scene, scatter_snapshot
 
 TITLE = None
 
@@ -19,7 +19,7 @@ def snapshot_series(fig, run, times, xlim=None, ylim=None, ncols=2, field="press
             picked.append((ts, path))
     if not picked:
         raise NotRun(f"no snapshot near the times {times}")
-    from nappe_report.data import read_vtp
+    from ..data import read_vtp
     data = [read_vtp(p) for _, p in picked]
     vmax = max(np.percentile(d[field][d["kind"] == 0] * scale, 99) for d in data)
     nrows = (len(data) + ncols - 1) // ncols

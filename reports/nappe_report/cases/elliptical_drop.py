@@ -2,8 +2,8 @@
 semi-major axis error b/b_exact - 1 against time for every run of the convergence study."""
 import numpy as np
 
-from nappe_report.context import column
-from nappe_report.document import NotRun
+from ..context import column
+from ..document import NotRun
 
 TITLE = "Elliptical drop (Monaghan 1994)"
 INTRO = ("A free water disc of radius R = 1 m under the pure strain u = -A\u2080x, v = A\u2080y "
@@ -23,7 +23,7 @@ def build(ctx):
             raise NotRun("no snapshot in the run folder")
         snap = run.snapshot_near(snaps[-1][0])
         ax = fig.add_subplot(121)
-        from nappe_report.plots import scatter_snapshot
+        from ..plots import scatter_snapshot
         sc = scatter_snapshot(ax, snap, scale=1e-6, walls=False)
         fig.colorbar(sc, ax=ax, label="p (MPa)", shrink=0.8)
         th = np.linspace(0, 2 * np.pi, 400)

@@ -1,4 +1,4 @@
-#include "io/case.hpp"
+#include "model/case.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,10 +10,15 @@
 
 namespace nappe {
 
-const ParamValue& ProbeSpec::value(const std::string& k) const {
+const ParamValue& TypedTable::value(const std::string& k) const {
   if (auto it = params.find(k); it != params.end()) return it->second;
   if (auto it = defaults.find(k); it != defaults.end()) return it->second;
   throw std::logic_error("probe '" + name + "' (" + type + ") reads key '" + k + "', which has no declared default");
+}
+
+Rect rect_of(const TypedTable& spec) {
+  const auto v = spec.get_vec("rect");
+  return Rect{v[0], v[1], v[2], v[3]};
 }
 
 double Case::h() const { return dx * (h_over_dx > 0 ? h_over_dx : kernel_default_h_over_dx(kernel)); }
@@ -27,8 +32,9 @@ double Case::effective_alpha() const {
 
 WallParams Case::resolved_wall_params() const {
   WallParams p = wall_params;
+  const WallScene scene{.water_height = water_height()};
   for (const WallModel* m : wall_models().all())
-    if (m->resolve) m->resolve(*this, p);
+    if (m->resolve) m->resolve(scene, p);
   return p;
 }
 

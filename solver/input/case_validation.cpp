@@ -1,4 +1,4 @@
-#include "io/case_validation.hpp"
+#include "input/case_validation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "io/case_file.hpp"
 #include "io/limits.hpp"
+#include "model/case_error.hpp"
 
 namespace nappe {
 
@@ -64,7 +64,7 @@ void check_counts(const Case& c, const Fail& fail) {
 // steady_nappe_profile (probes/steady_nappe_profile.cpp): a profile that ends after it starts, a
 // window > 0, and the rows it keeps (the window's output times x bins of dx) within the limit.
 void check_steady_nappe_profile(const Case& c, std::size_t k, const Fail& fail) {
-  const ProbeSpec& p = c.probes[k];
+  const TypedTable& p = c.probes[k];
   const double x0 = p.get("x_min"), x1 = p.get("x_max"), window = p.get("window");
   if (!(x1 > x0))
     fail(fmt::format("probe[{}].x_max", k), fmt::format("found {} m; must be greater than x_min = {} m", x1, x0));
@@ -78,7 +78,7 @@ void check_steady_nappe_profile(const Case& c, std::size_t k, const Fail& fail) 
 
 void check_probes(const Case& c, const Fail& fail) {
   for (std::size_t k = 0; k < c.probes.size(); ++k) {
-    const ProbeSpec& p = c.probes[k];
+    const TypedTable& p = c.probes[k];
     for (const auto& [key, value] : p.params)
       if (const auto* v = std::get_if<std::vector<double>>(&value); v && v->size() > limits::kMaxProbeArray)
         fail(fmt::format("probe[{}].{}", k, key),
@@ -100,7 +100,7 @@ void check_probes(const Case& c, const Fail& fail) {
 void check_impact_metric_names(const Case& c, const Fail& fail) {
   std::vector<std::pair<std::string, std::string>> seen;  // (prefix, reading)
   for (std::size_t k = 0; k < c.probes.size(); ++k) {
-    const ProbeSpec& p = c.probes[k];
+    const TypedTable& p = c.probes[k];
     if (p.type != "impact_pressure") continue;
     const std::pair<std::string, std::string> names{p.get_str("prefix"), p.get_str("reading")};
     if (std::find(seen.begin(), seen.end(), names) != seen.end())

@@ -1,4 +1,4 @@
-#include "io/input_file.hpp"
+#include "input/input_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -9,8 +9,8 @@
 
 #include <fmt/format.h>
 
-#include "io/case_file.hpp"
 #include "io/limits.hpp"
+#include "model/case_error.hpp"
 
 namespace nappe {
 

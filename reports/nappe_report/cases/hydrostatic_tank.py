@@ -5,9 +5,9 @@ import math
 
 import numpy as np
 
-from nappe_report.context import column
-from nappe_report.document import NotRun
-from nappe_report.sections import fmt
+from ..context import column
+from ..document import NotRun
+from ..sections import fmt
 
 TITLE = "Hydrostatic tank"
 INTRO = ("Water at rest, depth H = 0.6 m, in a tank 1 m wide with walls left, right and below: p = "

@@ -1,4 +1,4 @@
-#include "run/phase_clock.hpp"
+#include "exec/phase_clock.hpp"
 
 namespace nappe {
 

@@ -2,17 +2,13 @@
 // Reads a case file (TOML) into a Case. Every key has a type, a unit, a default and a
 // meaning (see key_docs()); a case states only what differs. Unknown keys, wrong types and
 // out-of-range values throw CaseError naming the file, the key (and line) and what is allowed.
-#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "io/case.hpp"
+#include "model/case.hpp"
+#include "model/case_error.hpp"
 
 namespace nappe {
-
-struct CaseError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 struct KeyDoc {
   std::string key, type, unit, default_value, allowed, doc;

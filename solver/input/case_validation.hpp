@@ -11,7 +11,7 @@
 //    half the particle spacing.
 #include <string>
 
-#include "io/case.hpp"
+#include "model/case.hpp"
 
 namespace nappe {
 

@@ -3,8 +3,8 @@
 
 #include <toml++/toml.h>
 
+#include "input/case_file.hpp"
 #include "integrators/integrator.hpp"
-#include "io/case_file.hpp"
 #include "walls/wall_model.hpp"
 
 namespace nappe {
@@ -76,7 +76,7 @@ std::string resolved_toml(const Case& c) {
     wt.insert("initial_pressure", kP[int(w.initial_pressure)]);
     water.push_back(wt);
   }
-  const auto typed = [](const ProbeSpec& p) {  // a [[probe]] or [[boundary]] table
+  const auto typed = [](const TypedTable& p) {  // a [[probe]] or [[boundary]] table
     toml::table pt{{"type", p.type}, {"name", p.name}};
     for (const auto& [k, v] : p.params) {
       if (auto d = std::get_if<double>(&v)) pt.insert(k, *d);

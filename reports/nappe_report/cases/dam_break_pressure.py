@@ -1,8 +1,8 @@
 """Dam break against a wall: the pressure p* = p/(rho g H) at P1 (y = 0.2 H = 0.12 m on the right
 wall) against t* = t sqrt(g/H) for every spacing of the convergence study, against Buchner
 (2002), the plateau along the whole wall, and snapshots of the impact."""
-from nappe_report.data import read_csv
-from nappe_report.document import NotRun
+from ..data import read_csv
+from ..document import NotRun
 
 from .snapshots import snapshot_series
 
