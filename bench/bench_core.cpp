@@ -16,6 +16,7 @@
 
 #include "particles/neighbour_grid.hpp"
 #include "physics/rates.hpp"
+#include "walls/wall_model.hpp"
 
 namespace {
 

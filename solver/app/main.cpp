@@ -36,7 +36,7 @@ std::vector<fs::path> case_roots() {
 
 // A path to a case file or folder, or the name of a bundled case.
 // A name that cannot be looked up (a symlink loop, too long) goes to load_case as it is, which
-// says what is wrong with it (input/input_file).
+// says what is wrong with it (io/input_file).
 std::string nappe::resolve_case(const std::string& arg) {
   fs::path p(arg);
   std::error_code ec;

@@ -15,7 +15,7 @@
 #include <toml++/toml.h>
 
 #include "input/case_file.hpp"
-#include "input/input_file.hpp"
+#include "io/input_file.hpp"
 #include "io/limits.hpp"
 
 namespace nappe::harness {

@@ -1,7 +1,8 @@
 #pragma once
 // The case reader's TOML table reader (input/case_file.cpp): every read checks type and range,
-// remembers the key (so that the rest can be reported as unknown) and documents it (KeyDoc),
-// so that the same code reads a case and writes `nappe keys`.
+// remembers the key (so that the rest can be reported as unknown), documents it (KeyDoc) and,
+// when asked, writes the value it leaves in the Case back out as TOML, so that the same code
+// reads a case, writes `nappe keys` and writes the resolved case.toml (input/resolved_toml.cpp).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -44,10 +45,13 @@ inline std::string show(const toml::node& n) {
 }
 
 // Reads one table, remembering which keys were used so that the rest can be reported as
-// unknown. Every read also records a KeyDoc, so that the same code documents the keys.
+// unknown. Every read also records a KeyDoc, so that the same code documents the keys, and
+// with a `resolved` table every read writes the value it leaves (the given one, else the Case's
+// own) to it, under the key's full name ("physics.rho0": table physics, key rho0).
 class Reader {
  public:
-  Reader(std::string file, std::vector<KeyDoc>* docs) : file_(std::move(file)), docs_(docs) {}
+  Reader(std::string file, std::vector<KeyDoc>* docs, toml::table* resolved = nullptr)
+      : file_(std::move(file)), docs_(docs), resolved_(resolved) {}
 
   [[noreturn]] void fail(const std::string& key, const toml::node* n, const std::string& what) const {
     throw CaseError(fmt::format("{}: key '{}'{}: {}", file_, key, where(n), what));
@@ -63,15 +67,8 @@ class Reader {
     const std::string full = prefix + key;
     record(full, "number", unit, fmt::format("{}", out), range_text(lo, hi, lo_open), doc);
     const toml::node* n = find(t, prefix, key);
-    if (!n) return;
-    double v;
-    if (auto f = n->as_floating_point()) v = f->get();
-    else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
-    else
-      fail(full, n, fmt::format("found {}, expected a number in {} ({})", show(*n), range_text(lo, hi, lo_open), unit));
-    if (!std::isfinite(v) || v < lo || v > hi || (lo_open && v == lo))
-      fail(full, n, fmt::format("found {}, allowed {} ({})", v, range_text(lo, hi, lo_open), unit));
-    out = v;
+    if (n) out = read_number(*n, full, unit, lo, hi, lo_open);
+    emit(full, out);
   }
 
   // A name out of `names`; returns its index (the current one when the key is absent).
@@ -83,12 +80,9 @@ class Reader {
     const std::string allowed = join_names(list);
     record(full, "string", "-", std::string(list[current]), allowed, doc);
     const toml::node* n = find(t, prefix, key);
-    if (!n) return current;
-    auto s = n->as_string();
-    if (!s) fail(full, n, fmt::format("found {}, expected one of: {}", show(*n), allowed));
-    for (std::size_t i = 0; i < list.size(); ++i)
-      if (list[i] == s->get()) return i;
-    fail(full, n, fmt::format("found \"{}\", allowed: {}", s->get(), allowed));
+    const std::size_t chosen = n ? read_choice(*n, full, list, allowed) : current;
+    emit(full, std::string(list[chosen]));
+    return chosen;
   }
   template <class E, class Names>
   void choice(const toml::table& t, const std::string& prefix, const std::string& key, E& out, const Names& names,
@@ -108,22 +102,24 @@ class Reader {
   void boolean(const toml::table& t, const std::string& prefix, const std::string& key, bool& out, const char* doc) {
     const std::string full = prefix + key;
     record(full, "bool", "-", out ? "true" : "false", "true, false", doc);
-    const toml::node* n = find(t, prefix, key);
-    if (!n) return;
-    auto b = n->as_boolean();
-    if (!b) fail(full, n, fmt::format("found {}, expected true or false", show(*n)));
-    out = b->get();
+    if (const toml::node* n = find(t, prefix, key)) {
+      auto b = n->as_boolean();
+      if (!b) fail(full, n, fmt::format("found {}, expected true or false", show(*n)));
+      out = b->get();
+    }
+    emit(full, out);
   }
 
   void string(const toml::table& t, const std::string& prefix, const std::string& key, std::string& out,
               const char* doc) {
     const std::string full = prefix + key;
     record(full, "string", "-", out.empty() ? "\"\"" : out, "any text", doc);
-    const toml::node* n = find(t, prefix, key);
-    if (!n) return;
-    auto s = n->as_string();
-    if (!s) fail(full, n, fmt::format("found {}, expected a string", show(*n)));
-    out = s->get();
+    if (const toml::node* n = find(t, prefix, key)) {
+      auto s = n->as_string();
+      if (!s) fail(full, n, fmt::format("found {}, expected a string", show(*n)));
+      out = s->get();
+    }
+    emit(full, out);
   }
 
   std::vector<double> numbers(const toml::node* n, const std::string& full, std::size_t want, const char* what) {
@@ -146,6 +142,11 @@ class Reader {
     record(full, "array", unit, fmt::format("[{}]", fmt::join(out, ", ")), what, doc);
     const toml::node* n = find(t, prefix, key);
     if (n) out = numbers(n, full, want, what);
+    if (!(want > 0 && out.empty())) {  // a fixed-size list left empty was not given (domain.box)
+      toml::array a;
+      for (double x : out) a.push_back(x);
+      emit(full, std::move(a));
+    }
   }
 
   // Keys present in t (under prefix) but never read.
@@ -176,6 +177,26 @@ class Reader {
   }
 
  private:
+  double read_number(const toml::node& node, const std::string& full, const char* unit, double lo, double hi,
+                     bool lo_open) const {
+    const toml::node* n = &node;
+    double v;
+    if (auto f = n->as_floating_point()) v = f->get();
+    else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
+    else
+      fail(full, n, fmt::format("found {}, expected a number in {} ({})", show(*n), range_text(lo, hi, lo_open), unit));
+    if (!std::isfinite(v) || v < lo || v > hi || (lo_open && v == lo))
+      fail(full, n, fmt::format("found {}, allowed {} ({})", v, range_text(lo, hi, lo_open), unit));
+    return v;
+  }
+  std::size_t read_choice(const toml::node& node, const std::string& full, const std::vector<std::string_view>& list,
+                          const std::string& allowed) const {
+    auto s = node.as_string();
+    if (!s) fail(full, &node, fmt::format("found {}, expected one of: {}", show(node), allowed));
+    for (std::size_t i = 0; i < list.size(); ++i)
+      if (list[i] == s->get()) return i;
+    fail(full, &node, fmt::format("found \"{}\", allowed: {}", s->get(), allowed));
+  }
   static std::string range_text(double lo, double hi, bool lo_open) {
     const std::string l = lo == -kInf ? "(-inf" : fmt::format("{}{}", lo_open ? "(" : "[", lo);
     const std::string h = hi == kInf ? "inf)" : fmt::format("{}]", hi);
@@ -186,8 +207,22 @@ class Reader {
     if (docs_) docs_->push_back({key, type, unit, std::move(dflt), std::move(allowed), doc});
   }
 
+  // The value a read leaves, written to the resolved table under its full key (tables made as needed).
+  template <class V> void emit(const std::string& full, V&& value) {
+    if (!resolved_) return;
+    toml::table* t = resolved_;
+    std::size_t start = 0;
+    for (std::size_t dot; (dot = full.find('.', start)) != std::string::npos; start = dot + 1) {
+      const std::string part = full.substr(start, dot - start);
+      if (!t->get(part)) t->insert(part, toml::table{});
+      t = t->get(part)->as_table();
+    }
+    t->insert_or_assign(full.substr(start), std::forward<V>(value));
+  }
+
   std::string file_;
   std::vector<KeyDoc>* docs_;
+  toml::table* resolved_;
   std::set<std::string> used_;
 };
 

@@ -320,7 +320,7 @@ std::uint64_t pair_loop(Particles& ps, const NeighbourGrid& grid, const Eval& ev
   return pairs;
 }
 
-// evaluate_rates (physics/rates.hpp) with the wall `Wall`: the kernel, its evaluator and the
+// evaluate_rates (walls/wall_model.hpp) with the wall `Wall`: the kernel, its evaluator and the
 // density treatment chosen here, once.
 template <class Wall>
 std::uint64_t evaluate_rates_with(Particles& ps, const NeighbourGrid& grid, const SchemeParams& sp, const TaitEOS& eos,

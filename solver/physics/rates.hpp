@@ -1,6 +1,8 @@
 #pragma once
 // The right-hand side L(U) of dU/dt = L(U) for U = (x, y, u, v, rho): one fused pass over
-// particle pairs into which the physics terms plug (physics/pair_loop.hpp).
+// particle pairs into which the physics terms plug (physics/pair_loop.hpp), instantiated by each
+// wall with its contact policy; the run calls it through the wall (walls/wall_model.hpp
+// evaluate_rates).
 #include <cstdint>
 #include <vector>
 
@@ -25,15 +27,5 @@ struct Rates {
 struct StageFields {
   std::vector<double> V, c;  // volume m/rho, sound speed
 };
-
-// Evaluates the rates at the current state of `ps`. Updates ps.p (fluid: Tait; walls: the
-// wall treatment's pressure, and rho for Adami walls). Returns the number of interacting
-// pairs seen from fluid particles (i, j within the support).
-std::uint64_t evaluate_rates(Particles& ps, const NeighbourGrid& grid, const SchemeParams& sp, const TaitEOS& eos,
-                             StageFields& sf, Rates& out);
-
-// Brings wall pressures up to date with the fluid (for output), without computing rates.
-void update_wall_state(Particles& ps, const NeighbourGrid& grid, const SchemeParams& sp, const TaitEOS& eos,
-                       StageFields& sf);
 
 }  // namespace nappe

@@ -32,7 +32,7 @@
 
 #include <fmt/format.h>
 
-#include "input/input_file.hpp"
+#include "io/input_file.hpp"
 #include "io/checked_file.hpp"
 #include "io/limits.hpp"
 #include "model/case_error.hpp"

@@ -15,7 +15,7 @@
 #include <fmt/format.h>
 
 #include "input/case_file.hpp"
-#include "input/input_file.hpp"
+#include "io/input_file.hpp"
 #include "io/checked_file.hpp"
 #include "io/fnv1a.hpp"
 

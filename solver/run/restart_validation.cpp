@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "input/input_file.hpp"
+#include "io/input_file.hpp"
 #include "io/fnv1a.hpp"
 #include "model/case_error.hpp"
 

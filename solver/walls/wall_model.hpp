@@ -34,12 +34,22 @@ struct WallModel {
   bool evolving_density = false;  // wall density follows continuity from a hydrostatic start (else rho0)
   // Gives the "0: ..." defaults of this wall's keys their value from the scene (may be null).
   void (*resolve)(const WallScene&, WallParams&) = nullptr;
-  // The right-hand side with this wall (physics/rates.hpp evaluate_rates), and the wall state alone.
+  // The right-hand side with this wall (evaluate_rates below), and the wall state alone.
   std::uint64_t (*evaluate)(Particles&, const NeighbourGrid&, const SchemeParams&, const TaitEOS&, StageFields&,
                             Rates&) = nullptr;
   void (*update_wall_state)(Particles&, const NeighbourGrid&, const SchemeParams&, const TaitEOS&,
                             StageFields&) = nullptr;
 };
+
+// Evaluates the rates at the current state of `ps` with the case's wall (sp.wall). Updates
+// ps.p (fluid: Tait; walls: the wall treatment's pressure, and rho for Adami walls). Returns
+// the number of interacting pairs seen from fluid particles (i, j within the support).
+std::uint64_t evaluate_rates(Particles& ps, const NeighbourGrid& grid, const SchemeParams& sp, const TaitEOS& eos,
+                             StageFields& sf, Rates& out);
+
+// Brings wall pressures up to date with the fluid (for output), without computing rates.
+void update_wall_state(Particles& ps, const NeighbourGrid& grid, const SchemeParams& sp, const TaitEOS& eos,
+                       StageFields& sf);
 
 inline const Registry<WallModel>& wall_models() { return Registry<WallModel>::get(); }
 
