@@ -32,8 +32,8 @@
 
 #include <fmt/format.h>
 
-#include "io/input_file.hpp"
 #include "io/checked_file.hpp"
+#include "io/input_file.hpp"
 #include "io/limits.hpp"
 #include "model/case_error.hpp"
 #include "probes/probe.hpp"

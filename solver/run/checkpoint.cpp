@@ -15,9 +15,9 @@
 #include <fmt/format.h>
 
 #include "input/case_file.hpp"
-#include "io/input_file.hpp"
 #include "io/checked_file.hpp"
 #include "io/fnv1a.hpp"
+#include "io/input_file.hpp"
 
 namespace nappe {
 

@@ -7,8 +7,8 @@
 
 #include <fmt/format.h>
 
-#include "io/input_file.hpp"
 #include "io/fnv1a.hpp"
+#include "io/input_file.hpp"
 #include "model/case_error.hpp"
 
 namespace nappe {
