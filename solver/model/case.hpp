@@ -38,8 +38,8 @@ struct WaterRegion {
 // boundaries/open_boundary.hpp).
 struct TypedTable {
   std::string type, name;
-  ParamMap params;    // as the case file gives them, validated against the probe type's keys
-  ParamMap defaults;  // the type's declared defaults (probes/probe_types.hpp)
+  ParamMap params;    // as the case file gives them, validated against its type's keys
+  ParamMap defaults;  // its type's declared defaults (the KeyDecls of key_decl.hpp)
   bool has(const std::string& k) const { return params.count(k) > 0; }
   // A key's value: given, else the declared default; a key with neither is a logic error.
   double get(const std::string& k) const { return std::get<double>(value(k)); }
