@@ -1,117 +1,32 @@
+// The time loop of a run (run/run.hpp): the settling phase before t = 0, then step after step
+// to the next event (eq. 15's time step), each from neighbour lists that serve it, checked by
+// the guard; the particles lost and those the open boundaries add or remove; the samples,
+// snapshots and restart files as they fall due, the progress line; and run_case, which runs it
+// all.
 #include "run/simulation.hpp"
 
-#include <omp.h>
-#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <ctime>
-#include <filesystem>
-#include <limits>
-#include <optional>
+#include <string>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "boundaries/open_boundary.hpp"
+#include "exec/phase_clock.hpp"
 #include "exec/thread_team.hpp"
-#include "geometry/scene.hpp"
-#include "integrators/integrator.hpp"
-#include "io/checked_file.hpp"
-#include "io/vtk_writer.hpp"
-#include "model/case_error.hpp"
-#include "particles/neighbour_grid.hpp"
-#include "physics/rates.hpp"
-#include "probes/probe.hpp"
-#include "run/checkpoint.hpp"
 #include "run/guard.hpp"
-#include "run/output_lock.hpp"
-#include "run/phase_report.hpp"
 #include "run/restart_validation.hpp"
-#include "run/run_summary.hpp"
-#include "run/signals.hpp"
+#include "run/run.hpp"
 #include "run/steady_state.hpp"
 #include "stability/outcome_monitor.hpp"
-#include "walls/wall_model.hpp"
 
 namespace nappe {
 
 namespace {
-
-namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-SchemeParams scheme_params(const Case& c, const TaitEOS& eos) {
-  SchemeParams sp;
-  sp.kernel = c.kernel;
-  sp.wall = c.wall;
-  sp.density = c.density;
-  sp.dx = c.dx;
-  sp.h = c.h();
-  sp.rho0 = c.rho0;
-  sp.c0 = eos.c0;
-  sp.gamma = c.gamma;
-  sp.gx = 0.0;
-  sp.gy = -c.gravity;
-  sp.delta = c.delta;
-  sp.kernel_table = c.kernel_table;
-  sp.diffusion_hydrostatic_correction = c.diffusion_hydrostatic_correction;
-  sp.alpha = c.effective_alpha();
-  sp.nu = c.nu;
-  sp.wall_params = c.resolved_wall_params();  // each wall's policy reads its own (walls/*_wall.cpp)
-  sp.wall_gate = 0.75 * c.dx;
-  return sp;
-}
-
-double cpu_seconds() {
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
-  return ru.ru_utime.tv_sec + ru.ru_stime.tv_sec + 1e-6 * (ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
-}
-
-// Global observables of the fluid.
-struct Globals {
-  double mass = 0, kinetic = 0, potential = 0, max_dev = 0;
-  long fluid = 0;
-};
-Globals globals(const Particles& ps, double rho0, double g) {
-  Globals G;
-  for (std::size_t i = 0; i < ps.size(); ++i) {
-    if (ps.kind[i] != Kind::fluid) continue;
-    ++G.fluid;
-    G.mass += ps.m[i];
-    G.kinetic += 0.5 * ps.m[i] * (ps.u[i] * ps.u[i] + ps.v[i] * ps.v[i]);
-    G.potential += ps.m[i] * g * ps.y[i];
-    G.max_dev = std::max(G.max_dev, std::abs(ps.rho[i] / rho0 - 1.0));
-  }
-  return G;
-}
-
-// Sorted event times: probe outputs, snapshots, the end. Each is hit exactly.
-std::vector<double> event_times(const Case& c, std::vector<double>& snapshots) {
-  std::vector<double> ev;
-  const long n_out = static_cast<long>(std::floor(c.t_end / c.output_interval + 1e-9));
-  for (long k = 1; k <= n_out; ++k) ev.push_back(k * c.output_interval);
-  snapshots.clear();
-  for (double s : c.snapshot_times)
-    if (s <= c.t_end) snapshots.push_back(s);
-  if (c.snapshot_interval > 0) {
-    const long n = static_cast<long>(std::floor(c.t_end / c.snapshot_interval + 1e-9));
-    for (long k = 1; k <= n; ++k) snapshots.push_back(k * c.snapshot_interval);
-  }
-  snapshots.push_back(c.t_end);
-  ev.insert(ev.end(), snapshots.begin(), snapshots.end());
-  std::sort(ev.begin(), ev.end());
-  std::vector<double> out;
-  for (double t : ev)
-    if (out.empty() || t - out.back() > 1e-12 * std::max(1.0, t)) out.push_back(t);
-  std::sort(snapshots.begin(), snapshots.end());
-  return out;
-}
 
 bool is_in(const std::vector<double>& ts, double t) {
   for (double s : ts)
@@ -184,146 +99,7 @@ std::string settle(const Case& c, const SchemeParams& sp, const TaitEOS& eos, co
   return "";
 }
 
-// One run of a case: its state, its outputs and the steps of run_case, each a member.
-class Run {
- public:
-  Run(const Case& c, const RunOptions& opt);
-  int execute();
-
- private:
-  void open_probes_csv(std::uint64_t resume_bytes);
-  void resume(Checkpoint& ck);
-  void start();
-  void advance();
-  bool step_once();
-  void integrate(double& dt, bool& lands, double vmax);
-  void check_lists(const Particles& p) const;
-  bool count_lost_and_penetrated();
-  bool exchange_open_boundaries();
-  void rebuild_neighbours_after_insert_or_remove();
-  std::vector<std::string> csv_columns() const;
-  bool stop_if_steady();
-  void sample();
-  void write_restart();
-  void stop(RunStatus status, std::string diagnosis);
-  void write_last_good();
-  void print_progress();
-  RunOutcome finish();
-  std::map<std::string, double> mass_balance() const;
-  ProbeContext context() const {
-    return ProbeContext{c_, scene_, ps_, grid_, sp_, eos_, k_.t, long(k_.step), &k_.flows};
-  }
-  BoundaryContext boundary_context() { return BoundaryContext{c_, eos_, scene_.support, k_.flows}; }
-
-  const Case& c_;
-  const RunOptions& opt_;
-  const fs::path dir_;
-  const OutputLock lock_;  // the folder created, not the case's, ours alone: before anything is built
-  const int threads_;
-  const TaitEOS eos_;
-  const SchemeParams sp_;
-  Scene scene_;
-  Particles& ps_;
-  const std::size_t n_fluid0_, n_wall_;
-  const double mass0_, skin_, cell_, cfl_;
-  NeighbourGrid grid_;
-  std::vector<std::unique_ptr<Probe>> probes_;
-  OutcomeMonitor* outcome_ = nullptr;  // the last of probes_
-  SteadyMonitor* steady_ = nullptr;    // the one before it
-  std::vector<std::unique_ptr<OpenBoundary>> boundaries_;
-  std::unique_ptr<Integrator> integrator_;
-  StageFields sf_;
-  RunCounters k_;
-  RateFn rate_fn_;
-  std::vector<double> snapshots_, events_;
-  VtkSeries vtk_;
-  std::optional<CheckedFile> csv_;  // probes.csv
-  RunStatus status_ = RunStatus::completed;
-  StopCause stop_cause_ = StopCause::none;
-  std::string diagnosis_;
-  double dt_first_ = 0, next_checkpoint_ = 0;
-  std::int64_t restart_step_ = -1;
-  const long stop_after_ = stop_after_steps();
-  const Clock::time_point t_start_ = Clock::now();
-  std::optional<PhaseReport> phases_;  // from the start of the time loop
-  bool outside_skin_ = false;          // a stage found a particle skin/2 or more from the lists' positions
-  const bool check_lists_ =
-      std::getenv("NAPPE_CHECK_LISTS") != nullptr;  // the lists against a fresh build, every stage
-  Clock::time_point last_progress_ = t_start_;
-  const double cpu_start_ = cpu_seconds();
-};
-
-int threads_for(const RunOptions& opt) {
-  if (opt.threads > 0) omp_set_num_threads(opt.threads);
-  return omp_get_max_threads();
-}
-
-Run::Run(const Case& c, const RunOptions& opt)
-    : c_(c), opt_(opt), dir_(opt.out_dir), lock_(prepare_output_folder(c, opt.out_dir)),
-      threads_(threads_for(opt)), eos_{c.rho0, c.effective_c0(), c.gamma}, sp_(scheme_params(c, eos_)),
-      scene_(build_scene(c, eos_)), ps_(scene_.particles), n_fluid0_(ps_.count(Kind::fluid)),
-      n_wall_(ps_.size() - n_fluid0_), mass0_(globals(ps_, c.rho0, c.gravity).mass), skin_(c.neighbour_skin * sp_.h),
-      cell_(scene_.support + skin_), cfl_(c.effective_cfl()), integrator_(make_integrator(*c.integrator)),
-      vtk_(dir_.string()) {
-  grid_.rebuild(ps_, cell_);
-  k_.flows.next_id = ps_.size();  // the scene's identities are 0 .. n-1
-  boundaries_ = make_open_boundaries(c);
-  for (const auto& spec : c.probes) probes_.push_back(make_probe(spec, c));
-  // [steady]: a probe without columns after the case's, reading their values as they are sampled.
-  auto steady_probe = std::make_unique<SteadyMonitor>(c, csv_columns());
-  steady_ = steady_probe.get();
-  probes_.push_back(std::move(steady_probe));
-  // Outcome detectors (stability/): a probe without columns, last, so that restart files carry
-  // its state; told directly of lost particles and of a blow-up. They only observe.
-  auto outcome_probe = std::make_unique<OutcomeMonitor>(c);
-  outcome_ = outcome_probe.get();
-  probes_.push_back(std::move(outcome_probe));
-  rate_fn_ = [this](Particles& p, Rates& r) {
-    {
-      const PhaseScope phase(Phase::lists);
-      if (!grid_.covers(p, skin_)) outside_skin_ = true;  // the step is done again (integrate)
-      else if (check_lists_) check_lists(p);
-    }
-    k_.pairs += evaluate_rates(p, grid_, sp_, eos_, sf_, r);
-    impose_open_boundaries(boundaries_, p, r);  // buffer particles move as their boundary prescribes
-    ++k_.evaluations;
-  };
-  events_ = event_times(c, snapshots_);
-}
-
-// probes.csv: a new file with its header, or (resume) the old one cut back to its length at
-// the checkpoint and appended to.
-void Run::open_probes_csv(std::uint64_t resume_bytes) {
-  if (opt_.resume) cut_file(c_, (dir_ / "probes.csv").string(), resume_bytes);
-  csv_.emplace((dir_ / "probes.csv").string(), opt_.resume ? CheckedFile::Mode::append : CheckedFile::Mode::truncate);
-  if (opt_.resume) return;
-  const std::vector<std::string> header = csv_columns();
-  for (std::size_t k = 0; k < header.size(); ++k) csv_->print("{}{}", k ? "," : "", header[k]);
-  csv_->write("\n");
-}
-
-// --resume: state, clock, counters, outputs so far and the probes' memory from the restart file.
-void Run::resume(Checkpoint& ck) {
-  ps_ = std::move(ck.particles);
-  k_ = ck.counters;
-  // The lists as they were (built from these reference positions): the same summation order.
-  if (ck.list_x.size() == ps_.size() && ck.list_y.size() == ps_.size())
-    grid_.rebuild(ps_, cell_, std::move(ck.list_x), std::move(ck.list_y));
-  else grid_.invalidate();
-  vtk_.restore(ck.snapshots);
-  for (std::size_t k = 0; k < probes_.size(); ++k) probes_[k]->load_state(ck.probe_states[k]);
-  for (std::size_t k = 0; k < boundaries_.size(); ++k) boundaries_[k]->load_state(ck.boundary_states[k]);
-  if (!grid_.valid_for(ps_)) rebuild_neighbours_after_insert_or_remove();
-}
-
-// The columns of probes.csv: the run's own, then each probe's so far.
-std::vector<std::string> Run::csv_columns() const {
-  std::vector<std::string> header{
-      "t", "fluid", "mass", "kinetic_energy", "potential_energy", "max_density_deviation", "penetrated", "lost"};
-  for (const auto& p : probes_)
-    for (const auto& col : p->columns()) header.push_back(p->name() + "." + col);
-  return header;
-}
+}  // namespace
 
 // Open boundaries add and remove particles: the neighbour lists (and the cell sort) must be
 // rebuilt before anything reads them again. The one place that does it.
@@ -353,55 +129,9 @@ void Run::start() {
   vtk_.write(ps_, 0.0);
 }
 
-void Run::sample() {
-  const PhaseScope phase(Phase::probes);
-  update_wall_state(ps_, grid_, sp_, eos_, sf_);
-  const Globals G = globals(ps_, c_.rho0, c_.gravity);
-  std::vector<double> row{k_.t,      double(G.fluid),       G.mass,         G.kinetic, G.potential,
-                          G.max_dev, double(k_.penetrated), double(k_.lost)};
-  const ProbeContext ctx = context();
-  for (auto& p : probes_) p->sample(ctx, row);
-  const PhaseScope writing(Phase::output);
-  for (std::size_t k = 0; k < row.size(); ++k) csv_->print("{}{:.10g}", k ? "," : "", row[k]);
-  csv_->write("\n");
-  csv_->flush();  // a long run can be watched, and a killed one keeps its probes
-}
-
-double next_multiple(double every, double time) {
-  return every > 0 ? every * (std::floor(time / every * (1 + 1e-12)) + 1) : std::numeric_limits<double>::infinity();
-}
-
-// Restart files: every checkpoint_every simulated seconds, at a stop (SIGINT, SIGTERM or the
-// testing hook NAPPE_STOP_AFTER_STEPS), and at the end of a run that writes them.
-void Run::write_restart() {
-  const PhaseScope phase(Phase::output);
-  csv_->flush();
-  Checkpoint ck;
-  ck.case_fingerprint = case_fingerprint(c_);
-  ck.counters = k_;
-  ck.csv_bytes = fs::file_size(dir_ / "probes.csv");
-  ck.csv_hash = file_prefix_hash((dir_ / "probes.csv").string(), ck.csv_bytes);
-  ck.snapshots = vtk_.entries();
-  for (const auto& p : probes_) ck.probe_states.push_back(p->save_state());
-  for (const auto& b : boundaries_) ck.boundary_states.push_back(b->save_state());
-  ck.particles = ps_;
-  if (grid_.valid_for(ps_)) {
-    ck.list_x = grid_.x_reference();
-    ck.list_y = grid_.y_reference();
-  }
-  write_checkpoint(restart_path(dir_.string()), ck);
-  restart_step_ = k_.step;
-  next_checkpoint_ = next_multiple(opt_.checkpoint_every, k_.t);
-}
-
 void Run::stop(RunStatus status, std::string diagnosis) {
   status_ = status;
   diagnosis_ = std::move(diagnosis);
-}
-
-void Run::write_last_good() {
-  update_wall_state(ps_, grid_, sp_, eos_, sf_);
-  write_vtp((dir_ / "last_good.vtp").string(), ps_, k_.t);
 }
 
 // Particles that left the domain are lost: counted, then removed; fluid found inside a solid
@@ -593,67 +323,6 @@ void Run::advance() {
   if (opt_.progress && isatty(fileno(stderr))) std::fprintf(stderr, "\n");
 }
 
-// The mass balance of the domain (fluid outside the buffers) since t = 0, in kg per metre of
-// width: stored = in - out - lost up to round-off; the error is relative to the initial mass
-// plus all that came in.
-std::map<std::string, double> Run::mass_balance() const {
-  double stored = 0;
-  for (std::size_t i = 0; i < ps_.size(); ++i)
-    if (ps_.kind[i] == Kind::fluid && ps_.zone[i] == 0) stored += ps_.m[i];
-  stored -= mass0_;
-  const MassLedger& f = k_.flows;
-  const double error = (stored - (f.mass_in - f.mass_out - f.mass_lost)) / (mass0_ + f.mass_in);
-  return {{"mass_in", f.mass_in},  {"mass_out", f.mass_out},     {"mass_lost", f.mass_lost},
-          {"mass_stored", stored}, {"volume_out", f.volume_out}, {"mass_balance_error", error}};
-}
-
-// Metrics: the probes' (and their files) and the run's own.
-RunOutcome Run::finish() {
-  RunOutcome r;
-  r.wall_seconds = std::chrono::duration<double>(Clock::now() - t_start_).count();
-  r.cpu_seconds = cpu_seconds() - cpu_start_;
-  csv_->close();  // throws WriteError when the disk is full
-  grid_.rebuild(ps_, cell_);
-  update_wall_state(ps_, grid_, sp_, eos_, sf_);
-  {
-    const ProbeContext ctx = context();
-    for (auto& p : probes_) {
-      p->finish(ctx, r.metrics);
-      p->write_files(dir_.string());
-    }
-  }
-  const Globals G = globals(ps_, c_.rho0, c_.gravity);
-  r.metrics["mass_error"] = mass0_ > 0 ? G.mass / mass0_ - 1.0 : 0.0;
-  r.metrics["lost"] = double(k_.lost);
-  r.metrics["penetrated"] = double(k_.penetrated);
-  r.metrics["max_density_deviation"] = k_.max_dev_seen;
-  r.metrics["t_reached"] = k_.t;
-  if (!boundaries_.empty()) {
-    r.mass_balance = mass_balance();
-    r.metrics["mass_balance_error"] = r.mass_balance["mass_balance_error"];
-    // Open: the fluid's mass changes by what the boundaries book; what the scheme made or lost
-    // beyond that is the balance's error (a closed system's mass_error means the same).
-    r.metrics["mass_error"] = r.metrics["mass_balance_error"];
-  }
-  if (!c_.steady.metrics.empty()) {
-    r.steady = steady_->reached() ? 1 : 0;
-    r.t_steady = steady_->t_steady();
-  }
-  r.status = status_;
-  r.stop_cause = stop_cause_;
-  r.diagnosis = diagnosis_;
-  r.counters = k_;
-  r.n_fluid0 = n_fluid0_;
-  r.n_wall = n_wall_;
-  r.threads = threads_;
-  r.h = sp_.h;
-  r.cfl = cfl_;
-  r.c0 = eos_.c0;
-  r.outcome = outcome_->to_json();
-  r.phases = phases_ ? phases_->to_json(k_.t, k_.evaluations, k_.pairs, ps_, grid_) : nlohmann::json();
-  return r;
-}
-
 int Run::execute() {
   // --resume: the restart file is read (and checked) before any output is touched.
   Checkpoint resumed = opt_.resume
@@ -673,8 +342,6 @@ int Run::execute() {
   if (r.status != RunStatus::completed) return exit_code_of(r.status);
   return opt_.strict && !all_pass ? kChecksFailed : kOk;
 }
-
-}  // namespace
 
 int run_case(const Case& c, const RunOptions& opt) { return Run(c, opt).execute(); }
 
