@@ -10,7 +10,7 @@ namespace nappe {
 // Two-column numeric CSV beside the case (lines starting with # and the header row skipped).
 std::vector<std::array<double, 2>> read_reference_xy(const Case& c, const std::string& file, const std::string& what);
 // A pressure probe point: the wall point (snapped to the nearest exposed solid surface), its
-// outward normal, and the interpolation point wall_offset * dx into the fluid (pressure_probe.cpp).
+// outward normal, and the interpolation point wall_offset * dx into the fluid (pressure_point.cpp).
 struct ProbePoint {
   double xs = 0, ys = 0, nx = 0, ny = 0, xp = 0, yp = 0;
   bool on_wall = true;
