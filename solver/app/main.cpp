@@ -1,8 +1,11 @@
 // The `nappe` command line: thin; parses, resolves the case, dispatches.
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -95,53 +98,44 @@ void print_keys(bool json) {
   std::printf("\nlimits (over one: an error naming the key and the limit, exit code 2):\n");
   for (const auto& line : limits::limit_docs()) std::printf("  %s\n", line.c_str());
 }
-}  // namespace
 
-// The command line; main() below only adds a last net for exceptions. Long (~100 lines) on
-// purpose: it is the list of the subcommands and their options, one declaration a line, read
-// best as one list.
-static int nappe_main(int argc, char** argv) {
-  // No OpenMP region runs here: the parallel loops are the thread team's (particles/
-  // thread_team.hpp), which spins a bounded time between loops whatever OMP_WAIT_POLICY says;
-  // OpenMP gives only the thread count (OMP_NUM_THREADS, --threads).
-  CLI::App app{"nappe: a 2D WCSPH solver for free-surface hydraulics with its verification & validation harness"};
-  app.set_version_flag("--version", std::string("nappe ") + kVersion + " (" + kGitCommit + ")");
-  app.require_subcommand(1);
-
+// The options of `run`, and of `check` (which takes the case, --dx and --set of them).
+struct CaseOptions {
   std::string case_arg, out_dir;
   double dx = 0, t_end = 0, checkpoint_every = 0;
   std::vector<std::string> sets;
   int threads = 0;
   bool quiet = false, strict = false, resume = false;
+};
 
+void add_run_command(CLI::App& app, CaseOptions& o) {
   auto* run = app.add_subcommand("run", "run a case: writes summary.json, probes.csv and VTK snapshots into --out");
-  run->add_option("case", case_arg, "case file, case folder or bundled case name")->required();
-  run->add_option("--dx", dx, "particle spacing Delta (m), overrides discretisation.dx")->check(kPositive);
-  run->add_option("--t-end", t_end, "end time (s), overrides time.t_end")->check(kPositive);
-  run->add_option("--out", out_dir, "run folder (default runs/<case>)");
-  run->add_option("--set", sets,
+  run->add_option("case", o.case_arg, "case file, case folder or bundled case name")->required();
+  run->add_option("--dx", o.dx, "particle spacing Delta (m), overrides discretisation.dx")->check(kPositive);
+  run->add_option("--t-end", o.t_end, "end time (s), overrides time.t_end")->check(kPositive);
+  run->add_option("--out", o.out_dir, "run folder (default runs/<case>)");
+  run->add_option("--set", o.sets,
                   "override a key: --set scheme.wall=dummy (repeatable; wall, density, integrator, cfl, kernel: short "
                   "for scheme.* and discretisation.kernel)");
-  run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
-  run->add_option("--checkpoint-every", checkpoint_every, "simulated seconds between restart files")
+  run->add_option("--threads", o.threads, "OpenMP threads (default: all cores)")->check(CLI::Range(1, 1024));
+  run->add_option("--checkpoint-every", o.checkpoint_every, "simulated seconds between restart files")
       ->check(kNonNegative);
-  run->add_flag("--resume", resume, "continue the run in --out from its restart file");
-  run->add_flag("--quiet", quiet, "no progress line");
-  run->add_flag("--strict", strict, "exit with code 3 when a check fails");
+  run->add_flag("--resume", o.resume, "continue the run in --out from its restart file");
+  run->add_flag("--quiet", o.quiet, "no progress line");
+  run->add_flag("--strict", o.strict, "exit with code 3 when a check fails");
+}
 
+CLI::App* add_check_command(CLI::App& app, CaseOptions& o) {
   auto* check = app.add_subcommand("check", "validate a case and print the resolved configuration");
-  check->add_option("case", case_arg, "case file, case folder or bundled case name")->required();
-  check->add_option("--dx", dx, "particle spacing (m)")->check(kPositive);
-  check->add_option("--set", sets, "override a key (repeatable)");
+  check->add_option("case", o.case_arg, "case file, case folder or bundled case name")->required();
+  check->add_option("--dx", o.dx, "particle spacing (m)")->check(kPositive);
+  check->add_option("--set", o.sets, "override a key (repeatable)");
+  return check;
+}
 
-  auto* list = app.add_subcommand("list", "list the bundled cases, one line each");
-  auto* keys = app.add_subcommand("keys", "list every case-file key with its unit, default and meaning");
-  bool keys_json = false;
-  keys->add_flag("--json", keys_json, "as a JSON array (key, type, unit, default, allowed, doc), for reports");
-
-  std::vector<CommandEntry> extra;
-  for (const auto& factory : command_registry()) extra.push_back(factory(app));
-
+// Parses the command line: no value when a subcommand is to run; else the exit code of a
+// request for help or the version, or of a parse error.
+std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) { return app.exit(e); } catch (const CLI::CallForAllHelp& e) {
@@ -151,6 +145,75 @@ static int nappe_main(int argc, char** argv) {
     std::fprintf(stderr, "nappe: error: command line: %s (see nappe --help)\n", e.what());
     return kBadInput;
   }
+  return std::nullopt;
+}
+
+// The case of `run` or `check`: resolved (resolve_case), read with the overrides (--set, then
+// --dx and --t-end), and refused at an absurd size before anything is allocated: about 400
+// bytes per particle, against the machine's memory.
+Case load_sized_case(const CaseOptions& o) {
+  std::vector<std::string> overrides = o.sets;
+  if (o.dx > 0) overrides.push_back(fmt::format("discretisation.dx={:.17g}", o.dx));
+  if (o.t_end > 0) overrides.push_back(fmt::format("time.t_end={:.17g}", o.t_end));
+  const std::string path = resolve_case(o.case_arg);
+  Case c = load_case(path, overrides);
+  const double n_est = estimate_particle_count(c);
+  const double mem_bytes = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
+  if (!(n_est * 400.0 <= 0.8 * mem_bytes))
+    throw CaseError(
+        fmt::format("{}: key 'discretisation.dx': dx = {:g} m needs about {:.3g} particles ({:.3g} GiB); "
+                    "this machine has {:.3g} GiB: use a larger dx",
+                    path, c.dx, n_est, n_est * 400.0 / (1 << 30), mem_bytes / (1 << 30)));
+  return c;
+}
+
+// `nappe check`: the resolved case, then a comment line with its particle counts.
+int check_case(const Case& c) {
+  TaitEOS eos{c.rho0, c.effective_c0(), c.gamma};
+  Scene s = build_scene(c, eos);
+  std::cout << resolved_toml(c);
+  std::printf("# %zu fluid and %zu wall particles (%d dummy layers), h = %g m, c0 = %g m/s\n",
+              s.particles.count(Kind::fluid), s.particles.size() - s.particles.count(Kind::fluid), s.dummy_layers,
+              c.h(), c.effective_c0());
+  return kOk;
+}
+
+// The options of `nappe run` for run_case (the run folder runs/<case> unless --out names one).
+RunOptions run_options(const CaseOptions& o, const Case& c) {
+  RunOptions opt;
+  opt.out_dir = o.out_dir.empty() ? "runs/" + c.name : o.out_dir;
+  opt.threads = o.threads;
+  opt.progress = !o.quiet;
+  opt.strict = o.strict;
+  opt.checkpoint_every = o.checkpoint_every;
+  opt.resume = o.resume;
+  return opt;
+}
+
+}  // namespace
+
+// The command line: the subcommands and their options, then the one that was parsed run;
+// main() below only adds a last net for exceptions.
+static int nappe_main(int argc, char** argv) {
+  // No OpenMP region runs here: the parallel loops are the thread team's (exec/
+  // thread_team.hpp), which spins a bounded time between loops whatever OMP_WAIT_POLICY says;
+  // OpenMP gives only the thread count (OMP_NUM_THREADS, --threads).
+  CLI::App app{"nappe: a 2D WCSPH solver for free-surface hydraulics with its verification & validation harness"};
+  app.set_version_flag("--version", std::string("nappe ") + kVersion + " (" + kGitCommit + ")");
+  app.require_subcommand(1);
+
+  CaseOptions o;
+  add_run_command(app, o);
+  auto* check = add_check_command(app, o);
+  auto* list = app.add_subcommand("list", "list the bundled cases, one line each");
+  auto* keys = app.add_subcommand("keys", "list every case-file key with its unit, default and meaning");
+  bool keys_json = false;
+  keys->add_flag("--json", keys_json, "as a JSON array (key, type, unit, default, allowed, doc), for reports");
+
+  std::vector<CommandEntry> extra;
+  for (const auto& factory : command_registry()) extra.push_back(factory(app));
+
+  if (const std::optional<int> code = parse_command_line(app, argc, argv)) return *code;
 
   try {
     for (const auto& e : extra)
@@ -163,35 +226,9 @@ static int nappe_main(int argc, char** argv) {
       print_keys(keys_json);
       return kOk;
     }
-    std::vector<std::string> overrides = sets;
-    if (dx > 0) overrides.push_back(fmt::format("discretisation.dx={:.17g}", dx));
-    if (t_end > 0) overrides.push_back(fmt::format("time.t_end={:.17g}", t_end));
-    const std::string path = resolve_case(case_arg);
-    Case c = load_case(path, overrides);
-    // Refuse absurd sizes before anything is allocated: about 400 bytes per particle.
-    const double n_est = estimate_particle_count(c);
-    const double mem_bytes = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
-    if (!(n_est * 400.0 <= 0.8 * mem_bytes))
-      throw CaseError(
-          fmt::format("{}: key 'discretisation.dx': dx = {:g} m needs about {:.3g} particles ({:.3g} GiB); "
-                      "this machine has {:.3g} GiB: use a larger dx",
-                      path, c.dx, n_est, n_est * 400.0 / (1 << 30), mem_bytes / (1 << 30)));
-    if (check->parsed()) {
-      TaitEOS eos{c.rho0, c.effective_c0(), c.gamma};
-      Scene s = build_scene(c, eos);
-      std::cout << resolved_toml(c);
-      std::printf("# %zu fluid and %zu wall particles (%d dummy layers), h = %g m, c0 = %g m/s\n",
-                  s.particles.count(Kind::fluid), s.particles.size() - s.particles.count(Kind::fluid), s.dummy_layers,
-                  c.h(), c.effective_c0());
-      return kOk;
-    }
-    RunOptions opt;
-    opt.out_dir = out_dir.empty() ? "runs/" + c.name : out_dir;
-    opt.threads = threads;
-    opt.progress = !quiet;
-    opt.strict = strict;
-    opt.checkpoint_every = checkpoint_every;
-    opt.resume = resume;
+    const Case c = load_sized_case(o);
+    if (check->parsed()) return check_case(c);
+    const RunOptions opt = run_options(o, c);
     return run_case(c, opt);
   } catch (...) { return exit_code_for_current_exception(); }
 }

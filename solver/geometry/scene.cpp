@@ -277,6 +277,110 @@ void add_walls(const Case& c, const TaitEOS& eos, Scene& s, std::unordered_map<l
   }
 }
 
+// The domain box when the case gives none: the bounding box of the solids, the water and the
+// open boundaries' regions (boundaries/), plus 10 % and a kernel support on every side.
+std::array<double, 4> bounding_domain(const Case& c, const Scene& s) {
+  double X0 = kInf, Y0 = kInf, X1 = -kInf, Y1 = -kInf;
+  auto grow = [&](const Polygon& p) {
+    double x0, y0, x1, y1;
+    p.bounds(x0, y0, x1, y1);
+    X0 = std::min(X0, x0);
+    Y0 = std::min(Y0, y0);
+    X1 = std::max(X1, x1);
+    Y1 = std::max(Y1, y1);
+  };
+  for (const auto& p : s.solids) grow(p);
+  for (const auto& w : c.water) grow(w.shape);
+  for (const auto& b : c.boundaries) {
+    const Rect r = rect_of(b);
+    grow(Polygon::rectangle(r.x0, r.y0, r.x1, r.y1));
+  }
+  const double px = 0.1 * (X1 - X0) + s.support, py = 0.1 * (Y1 - Y0) + s.support;
+  return {X0 - px, Y0 - py, X1 + px, Y1 + py};
+}
+
+// The fluid's lattice points of water region r: inside it, at least dx from every solid
+// surface, and not taken by an earlier region (`used`, which they join). Refuses a region that
+// lies outside the domain box, overlaps a solid or holds no point.
+std::vector<std::array<double, 2>> water_lattice_points(const Case& c, const Scene& s, std::size_t r,
+                                                        std::unordered_map<long long, char>& used) {
+  const WaterRegion& w = c.water[r];
+  const double dx = c.dx, ox = c.lattice_origin[0], oy = c.lattice_origin[1];
+  const std::string key = fmt::format("water[{}] '{}'", r, w.name);
+  const auto fail = [&](const std::string& what) {
+    throw CaseError(fmt::format("{}: {}: {}", c.source_path, key, what));
+  };
+  double x0, y0, x1, y1;
+  w.shape.bounds(x0, y0, x1, y1);
+  if (x0 < s.domain[0] || y0 < s.domain[1] || x1 > s.domain[2] || y1 > s.domain[3])
+    fail(fmt::format("lies outside the domain box [{}, {}, {}, {}]", s.domain[0], s.domain[1], s.domain[2],
+                     s.domain[3]));
+  const long i0 = static_cast<long>(std::ceil((x0 - ox) / dx - 1e-9)),
+             i1 = static_cast<long>(std::floor((x1 - ox) / dx + 1e-9));
+  const long j0 = static_cast<long>(std::ceil((y0 - oy) / dx - 1e-9)),
+             j1 = static_cast<long>(std::floor((y1 - oy) / dx + 1e-9));
+  std::vector<std::array<double, 2>> pts;
+  double overlap = 0;
+  for (long j = j0; j <= j1; ++j)
+    for (long i = i0; i <= i1; ++i) {
+      const double x = ox + i * dx, y = oy + j * dx;
+      const bool in = w.is_circle ? std::hypot(x - w.cx, y - w.cy) <= w.radius * (1 + 1e-12)
+                                  : (w.shape.contains(x, y) || w.shape.distance_to_boundary(x, y) < 1e-9 * dx);
+      if (!in) continue;
+      if (s.inside_solid(x, y, 0.5 * dx)) {
+        overlap += dx * dx;
+        continue;
+      }
+      if (s.distance_to_solid(x, y) < dx * (1 - 1e-6)) continue;
+      const long long k = (static_cast<long long>(i) << 32) ^ (j & 0xffffffffLL);
+      if (used.count(k)) continue;
+      used[k] = 1;
+      pts.push_back({x, y});
+    }
+  if (overlap > 0.01 * std::abs(w.shape.signed_area()) + 2 * dx * dx)
+    fail(fmt::format("overlaps a solid over about {:.4g} m^2; water regions must lie outside solids", overlap));
+  if (pts.empty())
+    fail(fmt::format("holds no particle at dx = {} m (it must be wider than 2 dx and at least dx from solids)", dx));
+  return pts;
+}
+
+// The free surface of a water region: its highest lattice point plus dx/2 (each lattice
+// particle stands for a cell of height dx, docs/method.md section 8).
+double free_surface(const std::vector<std::array<double, 2>>& pts, double dx) {
+  double eta = -kInf;
+  for (const auto& p : pts) eta = std::max(eta, p[1]);
+  eta += 0.5 * dx;
+  return eta;
+}
+
+// The fluid particles of a water region at its lattice points: the initial pressure
+// (hydrostatic below its free surface eta, the strain disc's, or zero) taken to a density by
+// the Tait equation, the mass of that density over a cell dx^2, the velocity u0 + G x.
+void add_fluid(const Case& c, const TaitEOS& eos, const WaterRegion& w, const std::vector<std::array<double, 2>>& pts,
+               double eta, Particles& ps) {
+  const double dx = c.dx;
+  const double A = -w.velocity_gradient[0];
+  for (const auto& p : pts) {
+    double pr = 0;
+    switch (w.initial_pressure) {
+      case InitialPressure::hydrostatic:
+        pr = c.rho0 * c.gravity * (eta - p[1]);
+        break;
+      case InitialPressure::strain_disc: {
+        const double r2 = (p[0] - w.cx) * (p[0] - w.cx) + (p[1] - w.cy) * (p[1] - w.cy);
+        pr = 0.5 * c.rho0 * A * A * (w.radius * w.radius - r2);
+        break;
+      }
+      case InitialPressure::zero:
+        break;
+    }
+    const double rho = eos.tait_density(pr);
+    const auto& G = w.velocity_gradient;
+    ps.add(Kind::fluid, p[0], p[1], w.velocity[0] + G[0] * p[0] + G[1] * p[1],
+           w.velocity[1] + G[2] * p[0] + G[3] * p[1], rho, rho * dx * dx);
+  }
+}
+
 }  // namespace
 
 Scene build_scene(const Case& c, const TaitEOS& eos) {
@@ -285,100 +389,17 @@ Scene build_scene(const Case& c, const TaitEOS& eos) {
   s.h = c.h();
   s.support = kernel_support_factor(c.kernel) * s.h;
   for (const auto& sol : c.solids) s.solids.push_back(sol.shape);
-  const double dx = c.dx, ox = c.lattice_origin[0], oy = c.lattice_origin[1];
-  const auto fail = [&](const std::string& key, const std::string& what) {
-    throw CaseError(fmt::format("{}: {}: {}", c.source_path, key, what));
-  };
-
   // Domain: given, or the bounding box of everything plus 10 % and a kernel support.
-  if (c.domain_auto) {
-    double X0 = kInf, Y0 = kInf, X1 = -kInf, Y1 = -kInf;
-    auto grow = [&](const Polygon& p) {
-      double x0, y0, x1, y1;
-      p.bounds(x0, y0, x1, y1);
-      X0 = std::min(X0, x0);
-      Y0 = std::min(Y0, y0);
-      X1 = std::max(X1, x1);
-      Y1 = std::max(Y1, y1);
-    };
-    for (const auto& p : s.solids) grow(p);
-    for (const auto& w : c.water) grow(w.shape);
-    for (const auto& b : c.boundaries) {  // open boundaries' regions (boundaries/)
-      const Rect r = rect_of(b);
-      grow(Polygon::rectangle(r.x0, r.y0, r.x1, r.y1));
-    }
-    const double px = 0.1 * (X1 - X0) + s.support, py = 0.1 * (Y1 - Y0) + s.support;
-    s.domain = {X0 - px, Y0 - py, X1 + px, Y1 + py};
-  } else {
-    s.domain = c.domain;
-  }
+  s.domain = c.domain_auto ? bounding_domain(c, s) : c.domain;
   check_extents(c, s);
-
   // Fluid: lattice points inside each water region, at least dx from every solid surface.
-  Particles& ps = s.particles;
-  std::vector<std::uint8_t> taken;
-  std::unordered_map<long long, char> used;
+  std::unordered_map<long long, char> used;  // the lattice points the fluid took (add_walls)
   for (std::size_t r = 0; r < c.water.size(); ++r) {
-    const WaterRegion& w = c.water[r];
-    const std::string key = fmt::format("water[{}] '{}'", r, w.name);
-    double x0, y0, x1, y1;
-    w.shape.bounds(x0, y0, x1, y1);
-    if (x0 < s.domain[0] || y0 < s.domain[1] || x1 > s.domain[2] || y1 > s.domain[3])
-      fail(key, fmt::format("lies outside the domain box [{}, {}, {}, {}]", s.domain[0], s.domain[1], s.domain[2],
-                            s.domain[3]));
-    const long i0 = static_cast<long>(std::ceil((x0 - ox) / dx - 1e-9)),
-               i1 = static_cast<long>(std::floor((x1 - ox) / dx + 1e-9));
-    const long j0 = static_cast<long>(std::ceil((y0 - oy) / dx - 1e-9)),
-               j1 = static_cast<long>(std::floor((y1 - oy) / dx + 1e-9));
-    std::vector<std::array<double, 2>> pts;
-    double overlap = 0;
-    for (long j = j0; j <= j1; ++j)
-      for (long i = i0; i <= i1; ++i) {
-        const double x = ox + i * dx, y = oy + j * dx;
-        const bool in = w.is_circle ? std::hypot(x - w.cx, y - w.cy) <= w.radius * (1 + 1e-12)
-                                    : (w.shape.contains(x, y) || w.shape.distance_to_boundary(x, y) < 1e-9 * dx);
-        if (!in) continue;
-        if (s.inside_solid(x, y, 0.5 * dx)) {
-          overlap += dx * dx;
-          continue;
-        }
-        if (s.distance_to_solid(x, y) < dx * (1 - 1e-6)) continue;
-        const long long k = (static_cast<long long>(i) << 32) ^ (j & 0xffffffffLL);
-        if (used.count(k)) continue;
-        used[k] = 1;
-        pts.push_back({x, y});
-      }
-    if (overlap > 0.01 * std::abs(w.shape.signed_area()) + 2 * dx * dx)
-      fail(key, fmt::format("overlaps a solid over about {:.4g} m^2; water regions must lie outside solids", overlap));
-    if (pts.empty())
-      fail(key,
-           fmt::format("holds no particle at dx = {} m (it must be wider than 2 dx and at least dx from solids)", dx));
-    double eta = -kInf;
-    for (const auto& p : pts) eta = std::max(eta, p[1]);
-    eta += 0.5 * dx;  // each lattice particle stands for a cell of height dx (docs/method.md section 8)
+    const std::vector<std::array<double, 2>> pts = water_lattice_points(c, s, r, used);
+    const double eta = free_surface(pts, c.dx);
     s.water_eta.push_back(eta);
-    const double A = -w.velocity_gradient[0];
-    for (const auto& p : pts) {
-      double pr = 0;
-      switch (w.initial_pressure) {
-        case InitialPressure::hydrostatic:
-          pr = c.rho0 * c.gravity * (eta - p[1]);
-          break;
-        case InitialPressure::strain_disc: {
-          const double r2 = (p[0] - w.cx) * (p[0] - w.cx) + (p[1] - w.cy) * (p[1] - w.cy);
-          pr = 0.5 * c.rho0 * A * A * (w.radius * w.radius - r2);
-          break;
-        }
-        case InitialPressure::zero:
-          break;
-      }
-      const double rho = eos.tait_density(pr);
-      const auto& G = w.velocity_gradient;
-      ps.add(Kind::fluid, p[0], p[1], w.velocity[0] + G[0] * p[0] + G[1] * p[1],
-             w.velocity[1] + G[2] * p[0] + G[3] * p[1], rho, rho * dx * dx);
-    }
+    add_fluid(c, eos, c.water[r], pts, eta, s.particles);
   }
-
   if (!s.solids.empty()) map_cells(c, eos, s);
   add_walls(c, eos, s, used);
   return s;

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -100,43 +101,87 @@ Outcome classify(const RunResult& r, const CriticalCflSpec& spec) {
   return o;
 }
 
+namespace {
+
+// The bisection of one variant: the bracket so far, and whether it is done.
+struct Bracket {
+  double lo = kNaN, hi = kNaN;  // largest stable, smallest failing
+  bool done = false;
+};
+
+// A trial of a variant at a CFL number.
+RunRequest trial_request(const StudySpec& spec, const Variant& variant, double cfl) {
+  RunRequest q;
+  q.case_path = spec.case_path;
+  q.overrides = variant.overrides;
+  q.overrides.push_back(fmt::format("scheme.cfl={:.17g}", cfl));
+  q.label = fmt::format("{}{}cfl={:.4g}", variant.label, variant.label.empty() ? "" : ", ", cfl);
+  // Step budget: kStepFactor x the steps the CFL condition alone asks for (t_end c0 / (cfl h));
+  // a run that needs more has a collapsed time step (the velocity-limited dt of a run-away state).
+  try {
+    const Case c = load_case(q.case_path, q.overrides);
+    q.step_budget = long(kStepFactor * c.t_end * c.effective_c0() / (c.effective_cfl() * c.h())) + 1000;
+  } catch (const std::exception&) {
+    q.step_budget = 0;  // the runner reports the bad input
+  }
+  return q;
+}
+
+// A trial's outcome taken into its variant's bracket: one that could not run (or a dry run)
+// ends the bisection, with a note; a failing trial below the smallest failing CFL so far takes
+// its place (and gives the failure mode); a stable one above the largest stable CFL, its place.
+void take_trial(CflTrial t, Bracket& b, CriticalCflResult& r) {
+  const double c = t.cfl;
+  if (t.outcome.outcome == "error" || t.outcome.outcome == "pending") {
+    b.done = true;
+    if (r.note.empty())
+      r.note = t.outcome.outcome == "pending" ? "dry run" : "a trial run failed to run: " + t.outcome.reasons.front();
+  } else if (t.outcome.failed()) {
+    if (std::isnan(b.hi) || c < b.hi) {
+      b.hi = c;
+      r.failure_mode = t.outcome.outcome;
+    }
+  } else if (std::isnan(b.lo) || c > b.lo) {
+    b.lo = c;
+  }
+  r.trials.push_back(std::move(t));
+}
+
+// After a round: done when even `low` failed, or `high` held, or the bracket is as narrow as
+// the tolerance, or the variant has had max_runs trials.
+void close_if_done(const CriticalCflSpec& cc, Bracket& b, CriticalCflResult& r) {
+  if (std::isnan(b.lo)) {
+    b.done = true;
+    r.note = fmt::format("fails already at the lowest CFL tried ({:g})", cc.low);
+  } else if (std::isnan(b.hi)) {
+    b.done = true;
+    r.note = fmt::format("stable over the whole bracket (up to {:g})", cc.high);
+  } else if (b.hi - b.lo <= cc.tolerance * (1 + 1e-9)) b.done = true;
+  else if (int(r.trials.size()) >= cc.max_runs) {
+    b.done = true;
+    r.note = fmt::format("stopped after {} runs", cc.max_runs);
+  }
+}
+
+}  // namespace
+
 std::vector<CriticalCflResult> critical_cfl(const StudySpec& spec, const std::vector<Variant>& variants,
                                             const RunnerOptions& opt) {
   const CriticalCflSpec& cc = spec.critical;
-  struct State {
-    double lo = kNaN, hi = kNaN;  // largest stable, smallest failing
-    bool done = false;
-  };
   std::vector<CriticalCflResult> res(variants.size());
-  std::vector<State> st(variants.size());
+  std::vector<Bracket> st(variants.size());
   for (std::size_t v = 0; v < variants.size(); ++v) res[v].variant = variants[v];
-
-  const auto request = [&](std::size_t v, double cfl) {
-    RunRequest q;
-    q.case_path = spec.case_path;
-    q.overrides = variants[v].overrides;
-    q.overrides.push_back(fmt::format("scheme.cfl={:.17g}", cfl));
-    q.label = fmt::format("{}{}cfl={:.4g}", variants[v].label, variants[v].label.empty() ? "" : ", ", cfl);
-    // Step budget: kStepFactor x the steps the CFL condition alone asks for (t_end c0 / (cfl h));
-    // a run that needs more has a collapsed time step (the velocity-limited dt of a run-away state).
-    try {
-      const Case c = load_case(q.case_path, q.overrides);
-      q.step_budget = long(kStepFactor * c.t_end * c.effective_c0() / (c.effective_cfl() * c.h())) + 1000;
-    } catch (const std::exception&) {
-      q.step_budget = 0;  // the runner reports the bad input
-    }
-    return q;
-  };
   for (int round = 0;; ++round) {
+    // The round's trials: low and high in the first round, the midpoint of each open bracket after.
     std::vector<RunRequest> batch;
-    std::vector<std::pair<std::size_t, double>> who;
+    std::vector<std::pair<std::size_t, double>> who;  // variant, CFL
     for (std::size_t v = 0; v < variants.size(); ++v) {
       if (st[v].done) continue;
       std::vector<double> cfls;
       if (round == 0) cfls = {cc.low, cc.high};
       else cfls = {0.5 * (st[v].lo + st[v].hi)};
       for (double c : cfls) {
-        batch.push_back(request(v, c));
+        batch.push_back(trial_request(spec, variants[v], c));
         who.emplace_back(v, c);
       }
     }
@@ -144,37 +189,10 @@ std::vector<CriticalCflResult> critical_cfl(const StudySpec& spec, const std::ve
     const std::vector<RunResult> runs = run_all(batch, opt);
     for (std::size_t k = 0; k < runs.size(); ++k) {
       const auto [v, c] = who[k];
-      CflTrial t{c, runs[k], classify(runs[k], cc)};
-      if (t.outcome.outcome == "error" || t.outcome.outcome == "pending") {
-        st[v].done = true;
-        if (res[v].note.empty())
-          res[v].note =
-              t.outcome.outcome == "pending" ? "dry run" : "a trial run failed to run: " + t.outcome.reasons.front();
-      } else if (t.outcome.failed()) {
-        if (std::isnan(st[v].hi) || c < st[v].hi) {
-          st[v].hi = c;
-          res[v].failure_mode = t.outcome.outcome;
-        }
-      } else if (std::isnan(st[v].lo) || c > st[v].lo) {
-        st[v].lo = c;
-      }
-      res[v].trials.push_back(std::move(t));
+      take_trial(CflTrial{c, runs[k], classify(runs[k], cc)}, st[v], res[v]);
     }
-    for (std::size_t v = 0; v < variants.size(); ++v) {
-      if (st[v].done) continue;
-      auto& r = res[v];
-      if (std::isnan(st[v].lo)) {
-        st[v].done = true;
-        r.note = fmt::format("fails already at the lowest CFL tried ({:g})", cc.low);
-      } else if (std::isnan(st[v].hi)) {
-        st[v].done = true;
-        r.note = fmt::format("stable over the whole bracket (up to {:g})", cc.high);
-      } else if (st[v].hi - st[v].lo <= cc.tolerance * (1 + 1e-9)) st[v].done = true;
-      else if (int(r.trials.size()) >= cc.max_runs) {
-        st[v].done = true;
-        r.note = fmt::format("stopped after {} runs", cc.max_runs);
-      }
-    }
+    for (std::size_t v = 0; v < variants.size(); ++v)
+      if (!st[v].done) close_if_done(cc, st[v], res[v]);
   }
   for (std::size_t v = 0; v < variants.size(); ++v) {
     res[v].critical = st[v].lo;

@@ -18,8 +18,10 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -353,66 +355,75 @@ void stop_runs_over_time(const std::map<pid_t, std::pair<std::size_t, Clock::tim
   }
 }
 
-std::vector<RunResult> run_all(const std::vector<RunRequest>& reqs, const RunnerOptions& opt) {
-  std::vector<RunResult> out(reqs.size());
-  const std::string exe = self_exe();
-  std::size_t done = 0;
-  const auto report = [&](std::size_t i) {
-    ++done;
-    if (opt.quiet) return;
-    const RunResult& r = out[i];
+namespace {
+
+// run_all's progress lines: one per request as it is settled (reused, pending, failed to
+// resolve, or its run ended), with the diagnosis of one that did not complete.
+class ProgressLines {
+ public:
+  ProgressLines(const std::vector<RunRequest>& reqs, const std::vector<RunResult>& out, bool quiet)
+      : reqs_(reqs), out_(out), quiet_(quiet) {}
+  void report(std::size_t i) {
+    ++done_;
+    if (quiet_) return;
+    const RunResult& r = out_[i];
     std::string what = r.reused ? "reused" : r.status == "pending" ? "to run" : fmt::format("{:.1f} s", r.seconds);
-    std::printf("[%zu/%zu] %-40s %-10s %-8s %s\n", done, reqs.size(), reqs[i].label.c_str(), r.status.c_str(),
+    std::printf("[%zu/%zu] %-40s %-10s %-8s %s\n", done_, reqs_.size(), reqs_[i].label.c_str(), r.status.c_str(),
                 what.c_str(), fs::path(r.folder).filename().c_str());
     if (!r.message.empty() && (r.run_status != RunStatus::completed || r.timed_out || r.stalled))
       std::printf("        %s\n", r.message.c_str());
     std::fflush(stdout);
-  };
-
-  const AdoptIndex adoptable = adoptable_runs(opt);
-
-  // 1. Resolve every request: hash, folder, reuse; estimate the cost of the others.
-  std::vector<std::pair<double, std::size_t>> todo;  // (estimated cost, index)
-  std::vector<std::string> texts(reqs.size());
-  for (std::size_t i = 0; i < reqs.size(); ++i) {
-    RunResult& r = out[i];
-    Case c;
-    try {
-      c = load_case(reqs[i].case_path, reqs[i].overrides);
-      texts[i] = resolved_text(c);
-    } catch (const std::exception& e) {
-      r.status = "error";
-      r.exit_code = 2;
-      r.message = e.what();
-      report(i);
-      continue;
-    }
-    r.hash = inputs_hash(texts[i]);
-    r.folder = (fs::absolute(opt.pool) / (c.name + "-" + r.hash)).string();
-    if (reuse_pool_result(reqs[i], opt, r)) {
-      report(i);
-      continue;
-    }
-    if (auto a = adoptable.by_hash.find(r.hash); a != adoptable.by_hash.end() && !opt.force) {
-      r.folder = fs::absolute(a->second).string();
-      read_back(r);
-      r.reused = true;
-      r.exit_code = r.run_status ? exit_code_of(*r.run_status) : kInternalError;
-      report(i);
-      continue;
-    }
-    const std::string why = opt.force ? "" : not_adopted_because(adoptable, texts[i]);
-    if (opt.dry_run) {
-      r.status = "pending";
-      r.message = why;
-      report(i);
-      continue;
-    }
-    if (!why.empty() && !opt.quiet) std::printf("%s: %s\n", reqs[i].label.c_str(), why.c_str());
-    // particles x steps: N t_end c0 / (cfl h)
-    todo.emplace_back(estimate_particle_count(c) * c.t_end * c.effective_c0() / (c.effective_cfl() * c.h()), i);
   }
-  // 2. Run them, the most expensive first (so that a long run does not start last).
+
+ private:
+  const std::vector<RunRequest>& reqs_;
+  const std::vector<RunResult>& out_;
+  const bool quiet_;
+  std::size_t done_ = 0;
+};
+
+// One request resolved: its resolved inputs (`text`), hash and folder, and settled when it
+// needs no run: a case that does not load (error), a result of the same inputs in the pool or
+// in an --adopt folder (reused), --dry-run (pending). Else the estimated cost of its run,
+// particles x steps: N t_end c0 / (cfl h).
+std::optional<double> resolve_request(const RunRequest& req, const RunnerOptions& opt, const AdoptIndex& adoptable,
+                                      std::string& text, RunResult& r) {
+  Case c;
+  try {
+    c = load_case(req.case_path, req.overrides);
+    text = resolved_text(c);
+  } catch (const std::exception& e) {
+    r.status = "error";
+    r.exit_code = 2;
+    r.message = e.what();
+    return std::nullopt;
+  }
+  r.hash = inputs_hash(text);
+  r.folder = (fs::absolute(opt.pool) / (c.name + "-" + r.hash)).string();
+  if (reuse_pool_result(req, opt, r)) return std::nullopt;
+  if (auto a = adoptable.by_hash.find(r.hash); a != adoptable.by_hash.end() && !opt.force) {
+    r.folder = fs::absolute(a->second).string();
+    read_back(r);
+    r.reused = true;
+    r.exit_code = r.run_status ? exit_code_of(*r.run_status) : kInternalError;
+    return std::nullopt;
+  }
+  const std::string why = opt.force ? "" : not_adopted_because(adoptable, text);
+  if (opt.dry_run) {
+    r.status = "pending";
+    r.message = why;
+    return std::nullopt;
+  }
+  if (!why.empty() && !opt.quiet) std::printf("%s: %s\n", req.label.c_str(), why.c_str());
+  return estimate_particle_count(c) * c.t_end * c.effective_c0() / (c.effective_cfl() * c.h());
+}
+
+// The runs to do, (estimated cost, index), the most expensive first (so that a long run does
+// not start last), `jobs` child processes at a time; each child's end recorded as it comes.
+void run_children(std::vector<std::pair<double, std::size_t>> todo, const std::vector<RunRequest>& reqs,
+                  const std::vector<std::string>& texts, const RunnerOptions& opt, std::vector<RunResult>& out,
+                  ProgressLines& progress) {
+  const std::string exe = self_exe();
   std::stable_sort(todo.begin(), todo.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;  // index, start
   std::map<pid_t, Clock::time_point> killed;                           // when SIGTERM was sent
@@ -440,8 +451,26 @@ std::vector<RunResult> run_all(const std::vector<RunRequest>& reqs, const Runner
     RunResult& r = out[i];
     r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     record_child_end(reqs[i], opt, wstatus, r);
-    report(i);
+    progress.report(i);
   }
+}
+
+}  // namespace
+
+std::vector<RunResult> run_all(const std::vector<RunRequest>& reqs, const RunnerOptions& opt) {
+  std::vector<RunResult> out(reqs.size());
+  ProgressLines progress(reqs, out, opt.quiet);
+  const AdoptIndex adoptable = adoptable_runs(opt);
+  // 1. Resolve every request: hash, folder, reuse; estimate the cost of the others.
+  std::vector<std::pair<double, std::size_t>> todo;  // (estimated cost, index)
+  std::vector<std::string> texts(reqs.size());
+  for (std::size_t i = 0; i < reqs.size(); ++i) {
+    if (const std::optional<double> cost = resolve_request(reqs[i], opt, adoptable, texts[i], out[i]))
+      todo.emplace_back(*cost, i);
+    else progress.report(i);
+  }
+  // 2. Run them.
+  run_children(std::move(todo), reqs, texts, opt, out, progress);
   return out;
 }
 

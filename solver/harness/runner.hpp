@@ -76,7 +76,7 @@ struct AdoptIndex {
 };
 AdoptIndex adoptable_runs(const RunnerOptions& opt);
 
-// Runs every request (in order of the vector, `jobs` at a time); results in the same order.
+// Runs every request (`jobs` at a time, the most expensive first); results in the order of the vector.
 std::vector<RunResult> run_all(const std::vector<RunRequest>& requests, const RunnerOptions& opt);
 
 // The number of cores this process may use (sched_getaffinity), at least 1.
