@@ -13,6 +13,7 @@
 #include "run/restart_validation.hpp"
 #include "run/steady_state.hpp"
 #include "stability/outcome_monitor.hpp"
+#include "walls/wall_model.hpp"
 
 namespace nappe {
 

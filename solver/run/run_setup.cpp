@@ -14,6 +14,7 @@
 #include "exec/phase_clock.hpp"
 #include "run/steady_state.hpp"
 #include "stability/outcome_monitor.hpp"
+#include "walls/wall_model.hpp"
 
 namespace nappe {
 
