@@ -15,25 +15,17 @@ namespace nappe {
 
 using RateFn = std::function<void(Particles&, Rates&)>;
 
-struct StateCopy {
-  std::vector<double> x, y, u, v, rho;
+// A copy of the state fields of a store (kStateFields, particles/particles.hpp).
+struct StateCopy : ParticleState {
   void save(const Particles& ps) {
     const std::size_t n = ps.size();
-    for (auto* f : {&x, &y, &u, &v, &rho}) f->resize(n);
+    for (const auto& f : kStateFields) (this->*f.member).resize(n);
     parallel_for(n, [&](std::size_t i) {
-      x[i] = ps.x[i];
-      y[i] = ps.y[i];
-      u[i] = ps.u[i];
-      v[i] = ps.v[i];
-      rho[i] = ps.rho[i];
+      for (const auto& f : kStateFields) (this->*f.member)[i] = (ps.*f.member)[i];
     });
   }
   void restore(Particles& ps) const {
-    ps.x = x;
-    ps.y = y;
-    ps.u = u;
-    ps.v = v;
-    ps.rho = rho;
+    for (const auto& f : kStateFields) ps.*f.member = this->*f.member;
   }
 };
 

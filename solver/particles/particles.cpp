@@ -1,6 +1,8 @@
 #include "particles/particles.hpp"
 
 #include <algorithm>
+#include <tuple>
+#include <type_traits>
 
 #include "exec/thread_team.hpp"
 
@@ -21,23 +23,16 @@ template <class T> void keep_if(std::vector<T>& a, const std::vector<std::uint8_
 }  // namespace
 
 void Particles::permute(const std::vector<std::uint32_t>& order) {
-  std::vector<double> td;
-  for (auto* f : {&x, &y, &u, &v, &rho, &m, &p, &nx, &ny}) apply_order(*f, order, td);
-  std::vector<Kind> tk;
-  apply_order(kind, order, tk);
-  std::vector<std::uint32_t> ti;
-  apply_order(id, order, ti);
-  std::vector<std::uint8_t> tb;
-  apply_order(penetrated, order, tb);
-  apply_order(zone, order, tb);
+  // One scratch vector per element type, reused from field to field.
+  std::tuple<std::vector<double>, std::vector<Kind>, std::vector<std::uint32_t>, std::vector<std::uint8_t>> tmp;
+  for_each_field(*this, [&](const char*, auto& f) {
+    using Field = std::remove_reference_t<decltype(f)>;
+    apply_order(f, order, std::get<Field>(tmp));
+  });
 }
 
 void Particles::compact(const std::vector<std::uint8_t>& keep) {
-  for (auto* f : {&x, &y, &u, &v, &rho, &m, &p, &nx, &ny}) keep_if(*f, keep);
-  keep_if(kind, keep);
-  keep_if(id, keep);
-  keep_if(penetrated, keep);
-  keep_if(zone, keep);
+  for_each_field(*this, [&](const char*, auto& f) { keep_if(f, keep); });
 }
 
 std::size_t Particles::count(Kind k) const { return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), k)); }

@@ -27,10 +27,9 @@ constexpr char kMagic[8] = {'N', 'A', 'P', 'P', 'E', 'R', 'S', 'T'};
 constexpr std::uint32_t kFormatVersion = 4;  // 2: the FNV-1a hash of probes.csv; 3: open boundaries (zone,
                                              // ledger, states); 4: the neighbour lists' positions
 
-// Every field of Particles is saved below: a new field must be added there (and the format
-// version bumped), or a resumed run would silently lose it.
-static_assert(sizeof(Particles) == 13 * sizeof(std::vector<double>),
-              "Particles gained or lost a field: update write_checkpoint/read_checkpoint");
+// Every field of Particles is saved below, in for_each_field's order (particles/particles.hpp):
+// a new field, or another order, is another format.
+static_assert(kParticleFieldCount == 13, "Particles gained or lost a field: bump kFormatVersion");
 // The counters are saved as one block of seventeen 8-byte fields, no padding (format version 4).
 static_assert(std::is_trivially_copyable_v<RunCounters> && sizeof(RunCounters) == 17 * 8,
               "RunCounters changed: bump kFormatVersion");
@@ -88,24 +87,16 @@ struct In {
 };
 
 void put_particles(Out& o, const Particles& ps) {
-  for (const auto* f : {&ps.x, &ps.y, &ps.u, &ps.v, &ps.rho, &ps.m, &ps.p, &ps.nx, &ps.ny}) o.vec(*f);
-  o.vec(ps.kind);
-  o.vec(ps.id);
-  o.vec(ps.penetrated);
-  o.vec(ps.zone);
+  for_each_field(ps, [&](const char*, const auto& f) { o.vec(f); });
 }
 
 Particles get_particles(In& in) {
   Particles ps;
-  for (auto* f : {&ps.x, &ps.y, &ps.u, &ps.v, &ps.rho, &ps.m, &ps.p, &ps.nx, &ps.ny}) *f = in.vec<double>();
-  ps.kind = in.vec<Kind>();
-  ps.id = in.vec<std::uint32_t>();
-  ps.penetrated = in.vec<std::uint8_t>();
-  ps.zone = in.vec<std::uint8_t>();
-  const std::size_t n = ps.x.size();
-  for (std::size_t s : {ps.y.size(), ps.u.size(), ps.v.size(), ps.rho.size(), ps.m.size(), ps.p.size(), ps.nx.size(),
-                        ps.ny.size(), ps.kind.size(), ps.id.size(), ps.penetrated.size(), ps.zone.size()})
-    if (s != n) in.fail("corrupt restart file: particle fields of different lengths");
+  for_each_field(ps, [&](const char*, auto& f) { f = in.vec<typename std::decay_t<decltype(f)>::value_type>(); });
+  const std::size_t n = ps.size();
+  for_each_field(ps, [&](const char*, const auto& f) {
+    if (f.size() != n) in.fail("corrupt restart file: particle fields of different lengths");
+  });
   for (Kind k : ps.kind)
     if (static_cast<unsigned>(k) > static_cast<unsigned>(Kind::wall_dummy))
       in.fail("corrupt restart file: bad particle kind");

@@ -279,9 +279,7 @@ TEST(Particles, CompactKeepsTheFlaggedParticlesInOrder) {
   EXPECT_EQ(ps.id, want);
   for (std::size_t i = 0; i < ps.size(); ++i) EXPECT_EQ(ps.x[i], x0[want[i]]);
   EXPECT_EQ(ps.count(Kind::fluid), 6u);
-  EXPECT_EQ(ps.u.size(), 6u);
-  EXPECT_EQ(ps.penetrated.size(), 6u);
-  EXPECT_EQ(ps.kind.size(), 6u);
+  for_each_field(ps, [](const char* name, const auto& f) { EXPECT_EQ(f.size(), 6u) << name; });
 }
 
 }  // namespace

@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "boundaries/open_boundary.hpp"
 #include "input/case_file.hpp"
@@ -62,8 +64,7 @@ TEST(ParticleStore, InsertAppendsWithItsIdentityAndZone_CompactKeepsTheOrder) {
   EXPECT_EQ(ps.id[5], 42u);
   EXPECT_EQ(ps.zone[5], 3);
   EXPECT_EQ(ps.kind[5], Kind::fluid);
-  for (auto* f : {&ps.y, &ps.u, &ps.v, &ps.rho, &ps.m, &ps.p, &ps.nx, &ps.ny}) EXPECT_EQ(f->size(), 6u);
-  EXPECT_EQ(ps.penetrated.size(), 6u);
+  for_each_field(ps, [](const char* name, const auto& f) { EXPECT_EQ(f.size(), 6u) << name; });
   ps.compact({1, 0, 1, 0, 1, 1});
   ASSERT_EQ(ps.size(), 4u);
   EXPECT_EQ(ps.id, (std::vector<std::uint32_t>{0, 2, 4, 42}));
@@ -72,6 +73,34 @@ TEST(ParticleStore, InsertAppendsWithItsIdentityAndZone_CompactKeepsTheOrder) {
   EXPECT_EQ(ps.id[0], 42u);
   EXPECT_EQ(ps.zone[0], 3);
   EXPECT_EQ(ps.m[0], 2.0);
+  for_each_field(ps, [](const char* name, const auto& f) { EXPECT_EQ(f.size(), 4u) << name; });
+}
+
+TEST(ParticleStore, FieldsInTheRestartFilesOrder) {
+  // for_each_field visits every field once, the state first, in the order the restart file
+  // holds them (run/checkpoint.cpp): another order is another restart format.
+  Particles ps;
+  ps.add(Kind::wall_dummy, 1, 2, 3, 4, 1000, 5, 0.6, 0.8);
+  std::vector<std::string> names;
+  std::set<const void*> fields;
+  for_each_field(ps, [&](const char* name, const auto& f) {
+    names.emplace_back(name);
+    fields.insert(&f);
+    EXPECT_EQ(f.size(), 1u) << name;
+  });
+  EXPECT_EQ(names, (std::vector<std::string>{"x", "y", "u", "v", "rho", "m", "p", "nx", "ny", "kind", "id",
+                                             "penetrated", "zone"}));
+  EXPECT_EQ(fields.size(), names.size());
+  for (std::size_t k = 0; k < kStateFields.size(); ++k) EXPECT_EQ(names[k], kStateFields[k].name);
+  EXPECT_EQ(ps.x[0], 1);
+  EXPECT_EQ(ps.rho[0], 1000);
+  EXPECT_EQ(ps.m[0], 5);
+  EXPECT_EQ(ps.p[0], 0);
+  EXPECT_EQ(ps.ny[0], 0.8);
+  EXPECT_EQ(ps.kind[0], Kind::wall_dummy);
+  EXPECT_EQ(ps.id[0], 0u);
+  EXPECT_EQ(ps.penetrated[0], 0);
+  EXPECT_EQ(ps.zone[0], 0);
 }
 
 TEST(Inlet, PopulatesColumnsOfRowsAtTheLevelWithHydrostaticDensity) {
