@@ -200,22 +200,23 @@ std::unique_ptr<OpenBoundary> make(const TypedTable& s, const Case& c, std::uint
 }
 
 const BoundaryType kType{
-    "inlet",
-    "inflow buffer upstream of the inlet line x1 (flow in +x): prescribed discharge q (depth follows the level "
-    "beside it) or prescribed level; hydrostatic buffer pressure",
-    {required("rect", ParamKind::vector, "m",
-              "[x0, y0, x1, y1]: the buffer (x1 - x0 >= kernel support), x1 the inlet line, y0 the bed, y1 the "
-              "highest level the inflow may reach; x1 and y0 on the particle lattice"),
-     optional_key("mode", ParamKind::string, "-",
-                  "discharge: q prescribed, the depth follows the level; level: the "
-                  "level prescribed, the velocity follows the fluid",
-                  std::string("discharge")),
-     optional_key("q", ParamKind::number, "m^2/s", "discharge per unit width (mode = discharge; > 0)", 0.0),
-     required("level", ParamKind::number, "m",
-              "free-surface elevation of the inflow: its start (discharge) or its fixed value (level)")},
-    &make,
-    true,
-    false};
+    .name = "inlet",
+    .doc =
+        "inflow buffer upstream of the inlet line x1 (flow in +x): prescribed discharge q (depth follows the level "
+        "beside it) or prescribed level; hydrostatic buffer pressure",
+    .keys = {required("rect", ParamKind::vector, "m",
+                      "[x0, y0, x1, y1]: the buffer (x1 - x0 >= kernel support), x1 the inlet line, y0 the bed, y1 the "
+                      "highest level the inflow may reach; x1 and y0 on the particle lattice"),
+             optional_key("mode", ParamKind::string, "-",
+                          "discharge: q prescribed, the depth follows the level; level: the "
+                          "level prescribed, the velocity follows the fluid",
+                          std::string("discharge")),
+             optional_key("q", ParamKind::number, "m^2/s", "discharge per unit width (mode = discharge; > 0)", 0.0),
+             required("level", ParamKind::number, "m",
+                      "free-surface elevation of the inflow: its start (discharge) or its fixed value (level)")},
+    .make = &make,
+    .role = BoundaryRole::inlet,
+};
 const Registrar<BoundaryType> reg{kType};
 
 }  // namespace

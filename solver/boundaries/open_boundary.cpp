@@ -63,7 +63,7 @@ void check_one(const Case& c, std::size_t k, const BoundaryType& type, const Rec
   if (!c.domain_auto && (r.x0 < c.domain[0] || r.y0 < c.domain[1] || r.x1 > c.domain[2] || r.y1 > c.domain[3]))
     fail(fmt::format("[{}, {}, {}, {}] lies outside the domain box [{}, {}, {}, {}]", r.x0, r.y0, r.x1, r.y1,
                      c.domain[0], c.domain[1], c.domain[2], c.domain[3]));
-  if (!type.is_buffer) return;
+  if (!type.is_buffer()) return;
   if (r.x1 - r.x0 < support * (1 - 1e-9))
     fail(
         fmt::format("the buffer is {:.4g} m long in x, thinner than the kernel support {:.4g} m: the fluid beside it "
@@ -91,14 +91,14 @@ void check_open_boundaries(const Case& c) {
     const Rect r = rect_of(c.boundaries[k]);
     check_one(c, k, *t, r, support);
     t->make(c.boundaries[k], c, static_cast<std::uint8_t>(k + 1));  // the type's own checks of its keys
-    if (t->name == "inlet" && r.x1 > inlet_x) {
+    if (t->role == BoundaryRole::inlet && r.x1 > inlet_x) {
       inlet_x = r.x1;
       inlet_name = c.boundaries[k].name;
     }
   }
   for (std::size_t k = 0; k < c.boundaries.size(); ++k) {
     const Rect r = rect_of(c.boundaries[k]);
-    if (c.boundaries[k].type == "outlet" && r.x0 < inlet_x)
+    if (type_of(c.boundaries[k]).role == BoundaryRole::outlet && r.x0 < inlet_x)
       throw CaseError(
           fmt::format("{}: key 'boundary[{}].rect' (outlet '{}'): the outlet starts at x = {} m, upstream of "
                       "the inlet '{}' that ends at x = {} m; the flow runs in +x from inlet to outlet",

@@ -56,12 +56,22 @@ class OpenBoundary {
   std::uint8_t zone_;
 };
 
+// What a type of open boundary is to the rest of the code (the case checks, `nappe fv`): the
+// type declares it; nothing tests a type's name.
+enum class BoundaryRole {
+  inlet,   // a buffer that feeds the domain (upstream of every outlet; fv: the inflow patch)
+  outlet,  // a buffer that takes fluid out (downstream of every inlet; fv: an outflow region)
+  sink,    // a region that takes fluid out, no buffer (fv: an outflow region)
+};
+
 struct BoundaryType {
   std::string name, doc;
   std::vector<KeyDecl> keys;  // the same declarations as a probe's (key_decl.hpp)
   std::unique_ptr<OpenBoundary> (*make)(const TypedTable&, const Case&, std::uint8_t zone);
-  bool is_buffer = true;    // a buffer the fluid sees (at least a kernel support deep, clear of solids); false: a sink
+  BoundaryRole role;
   bool is_default = false;  // none is; the registry lists them by name
+  // A buffer the fluid sees (at least a kernel support deep, clear of solids); not a sink.
+  bool is_buffer() const { return role != BoundaryRole::sink; }
 };
 
 inline const Registry<BoundaryType>& boundary_types() { return Registry<BoundaryType>::get(); }

@@ -42,15 +42,16 @@ std::unique_ptr<OpenBoundary> make(const TypedTable& s, const Case&, std::uint8_
 }
 
 const BoundaryType kType{
-    "outlet",
-    "outflow buffer downstream of the outlet line x0: fluid entering it leaves the domain and keeps its velocity and "
-    "density; removed when it leaves the buffer",
-    {required(
+    .name = "outlet",
+    .doc =
+        "outflow buffer downstream of the outlet line x0: fluid entering it leaves the domain and keeps its velocity "
+        "and density; removed when it leaves the buffer",
+    .keys = {required(
         "rect", ParamKind::vector, "m",
         "[x0, y0, x1, y1]: the buffer (x1 - x0 >= kernel support), x0 the outlet line, downstream of every inlet")},
-    &make,
-    true,
-    false};
+    .make = &make,
+    .role = BoundaryRole::outlet,
+};
 const Registrar<BoundaryType> reg{kType};
 
 }  // namespace

@@ -29,13 +29,13 @@ std::unique_ptr<OpenBoundary> make(const TypedTable& s, const Case&, std::uint8_
   return std::make_unique<Sink>(s, zone);
 }
 
-const BoundaryType kType{"sink",
-                         "region whose fluid is removed after each step (no buffer: for a tailwater that must "
-                         "stay low)",
-                         {required("rect", ParamKind::vector, "m", "[x0, y0, x1, y1]: the region")},
-                         &make,
-                         false,
-                         false};
+const BoundaryType kType{
+    .name = "sink",
+    .doc = "region whose fluid is removed after each step (no buffer: for a tailwater that must stay low)",
+    .keys = {required("rect", ParamKind::vector, "m", "[x0, y0, x1, y1]: the region")},
+    .make = &make,
+    .role = BoundaryRole::sink,
+};
 const Registrar<BoundaryType> reg{kType};
 
 }  // namespace

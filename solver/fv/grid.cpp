@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "boundaries/open_boundary.hpp"
 #include "io/limits.hpp"
 #include "model/case_error.hpp"
 
@@ -50,7 +51,7 @@ const TypedTable* inlet_of(const Case& c) {
   const TypedTable* in = nullptr;
   for (std::size_t k = 0; k < c.boundaries.size(); ++k) {
     const TypedTable& b = c.boundaries[k];
-    if (b.type != "inlet") continue;
+    if (type_of(b).role != BoundaryRole::inlet) continue;
     if (in)
       throw CaseError(
           fmt::format("{}: key 'boundary[{}]': nappe fv writes one inlet; this case has more", c.source_path, k));
@@ -94,7 +95,7 @@ std::array<double, 4> mesh_box(const Case& c, double top) {
 // Whether the cell centre (x, y) lies in a sink's or an outlet's region.
 bool in_outflow(const Case& c, double x, double y) {
   for (const auto& b : c.boundaries) {
-    if (b.type == "inlet") continue;
+    if (const BoundaryRole role = type_of(b).role; role != BoundaryRole::outlet && role != BoundaryRole::sink) continue;
     const auto r = b.get_vec("rect");
     if (x >= r[0] && x < r[2] && y >= r[1] && y < r[3]) return true;
   }

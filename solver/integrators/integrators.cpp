@@ -105,11 +105,19 @@ void Symplectic::step(Particles& ps, double dt, const RateFn& rates) {
 namespace {
 template <class I> std::unique_ptr<Integrator> make() { return std::make_unique<I>(); }
 
-const IntegratorModel kRK4{"rk4", "classical fourth-order Runge-Kutta (the paper's)", true, 1.0, &make<RK4>};
-const IntegratorModel kPC{"predictor_corrector", "predictor-corrector (Monaghan 1989), second order", false, 0.8,
-                          &make<PredictorCorrector>};
-const IntegratorModel kSymplectic{"symplectic", "symplectic velocity Verlet, second order", false, 0.7,
-                                  &make<Symplectic>};
+const IntegratorModel kRK4{.name = "rk4",
+                           .doc = "classical fourth-order Runge-Kutta (the paper's)",
+                           .is_default = true,
+                           .default_cfl = 1.0,
+                           .make = &make<RK4>};
+const IntegratorModel kPC{.name = "predictor_corrector",
+                          .doc = "predictor-corrector (Monaghan 1989), second order",
+                          .default_cfl = 0.8,
+                          .make = &make<PredictorCorrector>};
+const IntegratorModel kSymplectic{.name = "symplectic",
+                                  .doc = "symplectic velocity Verlet, second order",
+                                  .default_cfl = 0.7,
+                                  .make = &make<Symplectic>};
 const Registrar<IntegratorModel> reg_rk4{kRK4}, reg_pc{kPC}, reg_symplectic{kSymplectic};
 }  // namespace
 
