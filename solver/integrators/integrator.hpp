@@ -46,6 +46,7 @@ struct IntegratorModel {
   std::string name, doc;
   bool is_default = false;
   double default_cfl;  // scheme.cfl = 0: this CFL number (README "Time step")
+  int order;           // of accuracy (tests/unit/test_rk4_order.cpp measures it on every integrator)
   std::unique_ptr<Integrator> (*make)();
 };
 

@@ -109,14 +109,17 @@ const IntegratorModel kRK4{.name = "rk4",
                            .doc = "classical fourth-order Runge-Kutta (the paper's)",
                            .is_default = true,
                            .default_cfl = 1.0,
+                           .order = 4,
                            .make = &make<RK4>};
 const IntegratorModel kPC{.name = "predictor_corrector",
                           .doc = "predictor-corrector (Monaghan 1989), second order",
                           .default_cfl = 0.8,
+                          .order = 2,
                           .make = &make<PredictorCorrector>};
 const IntegratorModel kSymplectic{.name = "symplectic",
                                   .doc = "symplectic velocity Verlet, second order",
                                   .default_cfl = 0.7,
+                                  .order = 2,
                                   .make = &make<Symplectic>};
 const Registrar<IntegratorModel> reg_rk4{kRK4}, reg_pc{kPC}, reg_symplectic{kSymplectic};
 }  // namespace

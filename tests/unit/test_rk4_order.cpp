@@ -3,8 +3,9 @@
 //   x, u:   harmonic oscillator  dx/dt = u,  du/dt = -w1^2 x      (force depends on x only)
 //   y, v:   damped oscillator    dy/dt = v,  dv/dt = -w2^2 y - 2 z v   (force depends on v too)
 //   rho:    decay                drho/dt = -lambda rho
-// Errors at T = 1 s for dt, dt/2, dt/4 give p = log2(e(dt)/e(dt/2)): RK4 must show 4
-// (3.8 < p < 4.2), predictor-corrector and symplectic 2 (1.8 < p < 2.2), on every channel.
+// Errors at T = 1 s for dt, dt/2, dt/4 give p = log2(e(dt)/e(dt/2)): every integrator of the
+// registry must show the order it declares, within 0.2 (RK4 4, predictor-corrector and
+// symplectic 2), on every channel.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,9 +13,16 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <ostream>
 #include <string>
 
 #include "integrators/integrators.hpp"
+
+namespace nappe {
+// An integrator by its name, in test names and messages (gtest_discover_tests names a
+// parameterised test by the printed value).
+inline void PrintTo(const IntegratorModel* m, std::ostream* os) { *os << m->name; }
+}  // namespace nappe
 
 namespace {
 
@@ -87,16 +95,23 @@ void expect_order(std::string_view name, int base_steps, double p_lo, double p_h
   }
 }
 
-// dt = 1/20 .. 1/80 s: w dt <= 0.15, errors 1e-6 .. 1e-9, far above round-off.
-TEST(IntegratorOrder, Rk4IsFourthOrder) { expect_order("rk4", 20, 3.8, 4.2); }
+// Every registered integrator shows the order it declares (IntegratorModel::order).
+class ObservedOrder : public ::testing::TestWithParam<const IntegratorModel*> {};
 
-TEST(IntegratorOrder, PredictorCorrectorIsSecondOrder) { expect_order("predictor_corrector", 40, 1.8, 2.2); }
+// dt = 1/20 .. 1/80 s for fourth order (w dt <= 0.15, errors 1e-6 .. 1e-9), 1/40 .. 1/160 s for
+// second: far above round-off.
+TEST_P(ObservedOrder, IsTheDeclaredOrder) {
+  const IntegratorModel& m = *GetParam();
+  expect_order(m.name, m.order >= 4 ? 20 : 40, m.order - 0.2, m.order + 0.2);
+}
 
-TEST(IntegratorOrder, SymplecticIsSecondOrder) { expect_order("symplectic", 40, 1.8, 2.2); }
+// The registry is read when the tests are listed, after start-up (every integrator added).
+// The ctest names end in the integrator's name (PrintTo below).
+INSTANTIATE_TEST_SUITE_P(Registered, ObservedOrder, ::testing::ValuesIn(integrators().all()));
 
 TEST(IntegratorOrder, EvaluationsPerStep) {
-  for (auto [name, evals] : {std::pair{"rk4", 4}, std::pair{"predictor_corrector", 2}, std::pair{"symplectic", 2}}) {
-    auto integ = make_integrator(*integrators().find(name));
+  for (const IntegratorModel* m : integrators().all()) {
+    auto integ = make_integrator(*m);
     int calls = 0;
     Particles ps;
     ps.add(Kind::fluid, 1.0, 0.7, 0.5, -0.3, 1000.0, 1.0);
@@ -104,13 +119,14 @@ TEST(IntegratorOrder, EvaluationsPerStep) {
       ++calls;
       ode_rates(p, r);
     });
-    EXPECT_EQ(calls, evals) << name;
-    EXPECT_EQ(integ->evaluations_per_step(), evals) << name;
+    EXPECT_EQ(calls, integ->evaluations_per_step()) << m->name;
     // restore_start gives back the state at the start of the step.
     integ->restore_start(ps);
-    EXPECT_EQ(ps.x[0], 1.0);
-    EXPECT_EQ(ps.u[0], 0.5);
-    EXPECT_EQ(ps.rho[0], 1000.0);
+    EXPECT_EQ(ps.x[0], 1.0) << m->name;
+    EXPECT_EQ(ps.y[0], 0.7) << m->name;
+    EXPECT_EQ(ps.u[0], 0.5) << m->name;
+    EXPECT_EQ(ps.v[0], -0.3) << m->name;
+    EXPECT_EQ(ps.rho[0], 1000.0) << m->name;
   }
 }
 
@@ -129,8 +145,9 @@ TEST(IntegratorOrder, SymplecticDriftsAParticleStartingFromRest) {
 
 TEST(IntegratorOrder, WallParticlesStayFixed) {
   // Walls have zero rates (evaluate_rates leaves them 0): no integrator may move them.
-  for (const char* name : {"rk4", "predictor_corrector", "symplectic"}) {
-    auto integ = make_integrator(*integrators().find(name));
+  for (const IntegratorModel* m : integrators().all()) {
+    const std::string& name = m->name;
+    auto integ = make_integrator(*m);
     Particles ps;
     ps.add(Kind::wall_interface, 0.3, 0.4, 0.0, 0.0, 1000.0, 1.0);
     ps.add(Kind::fluid, 1.0, 0.7, 0.5, -0.3, 1000.0, 1.0);
