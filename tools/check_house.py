@@ -68,9 +68,9 @@ def broken_rules(solver):
                     if not os.path.exists(os.path.join(solver, inc)):
                         continue  # a generated file (version.cpp.in) or a system header in quotes
                     target = room_of(inc)
-                    why = None
                     if target == room:
                         continue
+                    why = None
                     if target not in FLOOR:
                         why = f"room '{target}' is on no floor"
                     elif FLOOR[target] == FLOOR[room]:

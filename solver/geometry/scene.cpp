@@ -152,14 +152,7 @@ void check_extents(const Case& c, const Scene& s) {
   for (std::size_t r = 0; r < c.solids.size(); ++r)
     region(fmt::format("solid[{}] '{}'", r, c.solids[r].name), c.solids[r].shape);
   double X0 = s.domain[0], Y0 = s.domain[1], X1 = s.domain[2], Y1 = s.domain[3];
-  for (const auto& p : s.solids) {
-    double x0, y0, x1, y1;
-    p.bounds(x0, y0, x1, y1);
-    X0 = std::min(X0, x0);
-    Y0 = std::min(Y0, y0);
-    X1 = std::max(X1, x1);
-    Y1 = std::max(Y1, y1);
-  }
+  for (const auto& p : s.solids) p.extend_bounds(X0, Y0, X1, Y1);
   const double cells = ((X1 - X0) / s.support + 3) * ((Y1 - Y0) / s.support + 3);
   if (!(cells <= kMaxGridCells))
     fail(c.domain_auto ? "domain" : "domain.box",
@@ -281,19 +274,11 @@ void add_walls(const Case& c, const TaitEOS& eos, Scene& s, std::unordered_map<l
 // open boundaries' regions (boundaries/), plus 10 % and a kernel support on every side.
 std::array<double, 4> bounding_domain(const Case& c, const Scene& s) {
   double X0 = kInf, Y0 = kInf, X1 = -kInf, Y1 = -kInf;
-  auto grow = [&](const Polygon& p) {
-    double x0, y0, x1, y1;
-    p.bounds(x0, y0, x1, y1);
-    X0 = std::min(X0, x0);
-    Y0 = std::min(Y0, y0);
-    X1 = std::max(X1, x1);
-    Y1 = std::max(Y1, y1);
-  };
-  for (const auto& p : s.solids) grow(p);
-  for (const auto& w : c.water) grow(w.shape);
+  for (const auto& p : s.solids) p.extend_bounds(X0, Y0, X1, Y1);
+  for (const auto& w : c.water) w.shape.extend_bounds(X0, Y0, X1, Y1);
   for (const auto& b : c.boundaries) {
     const Rect r = rect_of(b);
-    grow(Polygon::rectangle(r.x0, r.y0, r.x1, r.y1));
+    Polygon::rectangle(r.x0, r.y0, r.x1, r.y1).extend_bounds(X0, Y0, X1, Y1);
   }
   const double px = 0.1 * (X1 - X0) + s.support, py = 0.1 * (Y1 - Y0) + s.support;
   return {X0 - px, Y0 - py, X1 + px, Y1 + py};

@@ -142,7 +142,7 @@ class Reader {
     record(full, "array", unit, fmt::format("[{}]", fmt::join(out, ", ")), what, doc);
     const toml::node* n = find(t, prefix, key);
     if (n) out = numbers(n, full, want, what);
-    if (!(want > 0 && out.empty())) {  // a fixed-size list left empty was not given (domain.box)
+    if (resolved_ && !(want > 0 && out.empty())) {  // a fixed-size list left empty was not given (domain.box)
       toml::array a;
       for (double x : out) a.push_back(x);
       emit(full, std::move(a));
@@ -166,12 +166,12 @@ class Reader {
   }
 
   const std::string& file() const { return file_; }
-  // A line of `nappe keys` for one member of a family (a value a key may take).
   // A key read by hand (e.g. an array of strings), documented like the keys read above.
   void document(const std::string& key, const char* type, const char* unit, std::string dflt, std::string allowed,
                 const std::string& doc) {
     record(key, type, unit, std::move(dflt), std::move(allowed), doc);
   }
+  // A line of `nappe keys` for one member of a family (a value a key may take).
   void record_member(const std::string& what, std::string_view doc) {
     record(what, "choice", "-", "", "", std::string(doc));
   }
@@ -179,14 +179,14 @@ class Reader {
  private:
   double read_number(const toml::node& node, const std::string& full, const char* unit, double lo, double hi,
                      bool lo_open) const {
-    const toml::node* n = &node;
     double v;
-    if (auto f = n->as_floating_point()) v = f->get();
-    else if (auto i = n->as_integer()) v = static_cast<double>(i->get());
+    if (auto f = node.as_floating_point()) v = f->get();
+    else if (auto i = node.as_integer()) v = static_cast<double>(i->get());
     else
-      fail(full, n, fmt::format("found {}, expected a number in {} ({})", show(*n), range_text(lo, hi, lo_open), unit));
+      fail(full, &node,
+           fmt::format("found {}, expected a number in {} ({})", show(node), range_text(lo, hi, lo_open), unit));
     if (!std::isfinite(v) || v < lo || v > hi || (lo_open && v == lo))
-      fail(full, n, fmt::format("found {}, allowed {} ({})", v, range_text(lo, hi, lo_open), unit));
+      fail(full, &node, fmt::format("found {}, allowed {} ({})", v, range_text(lo, hi, lo_open), unit));
     return v;
   }
   std::size_t read_choice(const toml::node& node, const std::string& full, const std::vector<std::string_view>& list,

@@ -86,4 +86,13 @@ void Polygon::bounds(double& x0, double& y0, double& x1, double& y1) const {
   }
 }
 
+void Polygon::extend_bounds(double& x0, double& y0, double& x1, double& y1) const {
+  double px0, py0, px1, py1;
+  bounds(px0, py0, px1, py1);
+  x0 = std::min(x0, px0);
+  y0 = std::min(y0, py0);
+  x1 = std::max(x1, px1);
+  y1 = std::max(y1, py1);
+}
+
 }  // namespace nappe

@@ -24,6 +24,8 @@ struct Polygon {
     return contains(x, y) ? -d : d;
   }
   void bounds(double& x0, double& y0, double& x1, double& y1) const;
+  // Widens the box [x0, x1] x [y0, y1] to take in this polygon's bounding box.
+  void extend_bounds(double& x0, double& y0, double& x1, double& y1) const;
 };
 
 // An axis-aligned rectangle, [x0, x1) x [y0, y1).
