@@ -185,8 +185,8 @@ int mesh_and_initial_fields(const FoamTools& ft, const Case& c, const Grid& g, c
 // Whether the weir's samples so far are steady by the case's [steady] rule (never without one).
 bool steady_by(const Case& c, const Grid& g, const Plan& plan, const FoamSettings& s, const fs::path& foam) {
   if (plan.steady_columns.empty()) return false;
-  double change = NAN;
-  return std::isfinite(weir_steady_time(c, plan, weir_samples(c, g, plan, s, foam, read_flows(g, foam)), change));
+  SteadyReading reading;
+  return std::isfinite(weir_steady_time(c, plan, weir_samples(c, g, plan, s, foam, read_flows(g, foam)), reading));
 }
 
 // interFoam from one field time to the next (each segment writes its fields), decomposed over

@@ -145,10 +145,11 @@ double weir_results(const Case& c, const Grid& g, const Plan& plan, const FoamSe
   const Flows flows = read_flows(g, foam_dir);
   WallColumn wall;
   std::vector<Sample> samples = weir_samples(c, g, plan, s, foam_dir, flows, &wall);
-  double t1 = samples.back().t, change = NAN;
+  double t1 = samples.back().t;
   if (!plan.steady_columns.empty()) {
-    const double t_steady = weir_steady_time(c, plan, samples, change);
-    steady_metrics(t_steady, change, m);
+    SteadyReading reading;
+    const double t_steady = weir_steady_time(c, plan, samples, reading);
+    steady_metrics(t_steady, reading, m);
     if (std::isfinite(t_steady)) t1 = t_steady;
   }
   std::vector<WeirSample> window;

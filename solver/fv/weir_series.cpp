@@ -91,9 +91,9 @@ double steady_value(const Sample& s, const std::string& column) {
 
 }  // namespace
 
-double Flows::out_at(double time) const {
+double Flows::at(const std::vector<double>& v, double time) const {
   const auto after = std::upper_bound(t.begin(), t.end(), time * (1 + 1e-12));  // t is in step order
-  return after == t.begin() ? 0.0 : out[std::size_t(after - t.begin()) - 1];
+  return after == t.begin() ? 0.0 : v[std::size_t(after - t.begin()) - 1];
 }
 
 Flows read_flows(const Grid& g, const fs::path& foam_dir) {
@@ -135,6 +135,8 @@ std::vector<Sample> weir_samples(const Case& c, const Grid& g, const Plan& plan,
     smp.qr = rehbock_discharge(smp.h0, w.crest, gr);
     // Downstream: the water past the plate plus what left through the outlet, as the SPH's.
     smp.vout = flows.out_at(t);
+    smp.vin = flows.at(flows.in, t);
+    smp.vstored = flows.empty() ? NAN : flows.at(flows.stored, t);
     smp.vol = value_at(vd, t, half) / g.dx + smp.vout;  // volIntegrate over a slab dx thick -> per unit width
     smp.h0v = value_at(vr, t, half) / g.dx / (w.res1 - w.res0) - w.crest;
     smp.qv = (smp.vol - samples.back().vol) / (t - samples.back().t);
@@ -146,17 +148,22 @@ std::vector<Sample> weir_samples(const Case& c, const Grid& g, const Plan& plan,
   return samples;
 }
 
-double weir_steady_time(const Case& c, const Plan& plan, const std::vector<Sample>& samples, double& last_change) {
-  last_change = NAN;
+double weir_steady_time(const Case& c, const Plan& plan, const std::vector<Sample>& samples, SteadyReading& last) {
+  last = {};
   if (plan.steady_columns.empty()) return NAN;
-  std::vector<double> t;
-  std::vector<std::vector<double>> values;
+  SteadySeries series;
   for (std::size_t k = 1; k < samples.size(); ++k) {  // from the first sample after t = 0, as the SPH's
-    t.push_back(samples[k].t);
-    values.emplace_back();
-    for (const auto& col : plan.steady_columns) values.back().push_back(steady_value(samples[k], col));
+    const Sample& x = samples[k];
+    series.t.push_back(x.t);
+    series.values.emplace_back();
+    for (const auto& col : plan.steady_columns) series.values.back().push_back(steady_value(x, col));
+    if (!c.boundaries.empty()) {
+      series.stored.push_back(x.vstored);
+      series.in.push_back(x.vin);
+      series.out.push_back(x.vout);
+    }
   }
-  return steady_time(c.steady, t, values, &last_change);
+  return steady_time(c.steady, series, &last);
 }
 
 std::map<std::string, double> mass_balance(const Flows& f) {

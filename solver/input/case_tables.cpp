@@ -2,6 +2,7 @@
 // key read, documented and (with a writing Reader) written back by the same call.
 #include "input/case_tables.hpp"
 
+#include <algorithm>
 #include <limits>
 #include <string>
 #include <vector>
@@ -168,6 +169,34 @@ void read_scalar_tables(Reader& r, const toml::table& root, Case& c) {
   read_outcome(r, root, c);
 }
 
+namespace {
+
+// A [steady] rule that can fire and cannot fire trivially: no time column, both windows within
+// t_end, min_time before t_end, a sample in every quarter window.
+void check_steady_can_fire(Reader& r, const toml::table& st, const Case& c) {
+  const SteadySpec& s = c.steady;
+  if (std::find(s.metrics.begin(), s.metrics.end(), "t") != s.metrics.end())
+    r.fail("steady.metrics", st.get("metrics"),
+           "found \"t\": the time column always changes; name the probes.csv columns that should settle");
+  if (2 * s.window > c.t_end * (1 + 1e-12))
+    r.fail("steady.window", st.get("window"),
+           fmt::format("found {} s: two consecutive windows ({} s) do not fit in t_end = {} s; shorten the window or "
+                       "lengthen time.t_end",
+                       s.window, 2 * s.window, c.t_end));
+  if (s.min_time > c.t_end)
+    r.fail("steady.min_time", st.get("min_time"),
+           fmt::format("found {} s, after t_end = {} s: the run could never be steady; allowed: 0 <= min_time <= "
+                       "time.t_end",
+                       s.min_time, c.t_end));
+  if (s.window < 4 * c.output_interval * (1 - 1e-12))
+    r.fail("steady.window", st.get("window"),
+           fmt::format("found {} s: a quarter window must hold a sample, so the window must be at least 4 output "
+                       "intervals (4 x time.output_interval = {} s)",
+                       s.window, 4 * c.output_interval));
+}
+
+}  // namespace
+
 // [steady]
 void read_steady(Reader& r, const toml::table& root, Case& c) {
   const auto& st = sub_table(r, root, "steady");
@@ -186,13 +215,15 @@ void read_steady(Reader& r, const toml::table& root, Case& c) {
            "the means of each metric over two consecutive windows of this length are compared");
   r.number(st, "steady.", "tolerance", s.tolerance, "-", 0, 1, true,
            "steady when every metric's window mean changed by less than this (relative)");
+  r.number(st, "steady.", "fluctuation", s.fluctuation, "-", 0, kInf, true,
+           "and when each metric's eight quarter-window means over both windows span less than this of its "
+           "mean (no sloshing)");
+  r.number(st, "steady.", "storage", s.storage, "-", 0, kInf, true,
+           "and, with open boundaries, when the stored fluid's rate of change over both windows is below this "
+           "fraction of the throughput");
   r.number(st, "steady.", "min_time", s.min_time, "s", 0, kInf, false, "no steady verdict before this time");
   r.reject_unknown(st, "steady.", r.allowed_under("steady.") + ", metrics");
-  if (!s.metrics.empty() && 2 * s.window > c.t_end * (1 + 1e-12))
-    r.fail("steady.window", st.get("window"),
-           fmt::format("found {} s: two consecutive windows ({} s) do not fit in t_end = {} s; shorten the window or "
-                       "lengthen time.t_end",
-                       s.window, 2 * s.window, c.t_end));
+  if (!s.metrics.empty()) check_steady_can_fire(r, st, c);
 }
 
 // file_dx: the dx the case file states (before --dx/--set), the spacing a target check is for.

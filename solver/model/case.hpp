@@ -78,12 +78,16 @@ struct CheckSpec {
   bool gate = true;                    // false: evaluated and reported, but a miss does not fail the run
 };
 
-// [steady]: the run stops when these columns of probes.csv (e.g. "weir.h0_gauge") have settled:
-// their means over two consecutive windows differ by less than `tolerance` (relative).
+// [steady]: the run stops when these columns of probes.csv (e.g. "weir.h0_gauge") have settled
+// by the three rules of run/steady_state.hpp: the means over two consecutive windows agree
+// within `tolerance`, the quarter-window means span less than `fluctuation`, and with open
+// boundaries the stored fluid changes by less than `storage` of the throughput.
 struct SteadySpec {
   std::vector<std::string> metrics;  // empty: the run goes to t_end
   double window = 0.5;               // s
   double tolerance = 0.002;          // relative change of a window mean
+  double fluctuation = 0.02;         // span of the quarter-window means over the mean
+  double storage = 0.01;             // |dM/dt| over the throughput (open boundaries)
   double min_time = 0.0;             // s: no verdict before this time
 };
 

@@ -24,8 +24,9 @@ namespace nappe {
 namespace {
 
 constexpr char kMagic[8] = {'N', 'A', 'P', 'P', 'E', 'R', 'S', 'T'};
-constexpr std::uint32_t kFormatVersion = 4;  // 2: the FNV-1a hash of probes.csv; 3: open boundaries (zone,
-                                             // ledger, states); 4: the neighbour lists' positions
+constexpr std::uint32_t kFormatVersion = 5;  // 2: the FNV-1a hash of probes.csv; 3: open boundaries (zone,
+                                             // ledger, states); 4: the neighbour lists' positions; 5: the
+                                             // steady monitor's readings and stored mass
 
 // Every field of Particles is saved below, in for_each_field's order (particles/particles.hpp):
 // a new field, or another order, is another format.

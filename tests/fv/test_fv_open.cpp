@@ -137,13 +137,17 @@ TEST(FvOpen, MassBalanceAndSteadyRuleOnSyntheticSeries) {
     Sample x{};
     x.t = 0.01 * k;
     x.h0 = 0.1 * (1 + std::exp(-x.t / 0.3));
-    x.q = 0.06;
+    x.q = 0.06 * (1 + 0.01 * std::exp(-x.t / 0.3));
+    x.vin = 0.06 * x.t;  // the stored water holds: what comes in goes out
+    x.vout = x.vin;
+    x.vstored = 0.25;
     s.push_back(x);
   }
-  double change = NAN;
-  const double t_steady = weir_steady_time(c, plan, s, change);
+  SteadyReading reading;
+  const double t_steady = weir_steady_time(c, plan, s, reading);
   EXPECT_TRUE(std::isfinite(t_steady));
-  EXPECT_LT(change, 0.002);
+  EXPECT_LT(reading.change, 0.002);
+  EXPECT_NEAR(reading.storage_rate, 0.0, 1e-12);
   EXPECT_GT(t_steady, 1.5);  // e^(-t/0.3) must fall to ~1e-3 of the level
   EXPECT_LT(t_steady, 3.0);
 }

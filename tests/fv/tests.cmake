@@ -18,17 +18,17 @@ add_test(NAME fv.weir_pipeline
 set_tests_properties(fv.weir_pipeline PROPERTIES LABELS "fast;fv" TIMEOUT 300 SKIP_RETURN_CODE 77
                      FIXTURES_SETUP fv_weir_run)
 
-# Nightly (not run by the fast suite): the paper's 1 cm cells to t = 1 s (expect about 8-9
-# CPU-minutes per simulated second), and 2 cm cells to 10 s for the reservoir pressure (about
-# 7-8 CPU-minutes). Both skip without OpenFOAM.
+# Weekly (long poles, 18-25 minutes each on the two cores; bench/results.json "nightly" of
+# 2026-12-19): the paper's 1 cm cells to t = 1 s, and 2 cm cells to 10 s for the reservoir
+# pressure. Both skip without OpenFOAM.
 add_test(NAME fv.weir_paper
          COMMAND $<TARGET_FILE:nappe> fv weir --dx 0.01 --t-end 1 --quiet --skip-missing
                  --out ${CMAKE_BINARY_DIR}/runs-ctest/fv_weir_paper)
-set_tests_properties(fv.weir_paper PROPERTIES LABELS "nightly;fv" TIMEOUT 5400 SKIP_RETURN_CODE 77)
+set_tests_properties(fv.weir_paper PROPERTIES LABELS "weekly;fv" TIMEOUT 5400 SKIP_RETURN_CODE 77)
 add_test(NAME fv.weir_10s
          COMMAND $<TARGET_FILE:nappe> fv weir --dx 0.02 --t-end 10 --quiet --skip-missing
                  --out ${CMAKE_BINARY_DIR}/runs-ctest/fv_weir_10s)
-set_tests_properties(fv.weir_10s PROPERTIES LABELS "nightly;fv" TIMEOUT 5400 SKIP_RETURN_CODE 77)
+set_tests_properties(fv.weir_10s PROPERTIES LABELS "weekly;fv" TIMEOUT 5400 SKIP_RETURN_CODE 77)
 
 # The report's comparison module on the pipeline test's FV run and a 0.05 s SPH run.
 add_test(NAME fv.compare
@@ -38,7 +38,7 @@ set_tests_properties(fv.compare PROPERTIES LABELS "fast;fv" TIMEOUT 120 SKIP_RET
                      FIXTURES_REQUIRED fv_weir_run ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/reports")
 
 # The steady weir's FV side: the coarse pipeline (2 cm, ~20 s) in the fast suite, and the rating
-# study's middle head (h0/w = 0.5, dx = 7.5 mm, h0/dx = 20; about 20-30 CPU-minutes) nightly.
+# study's middle head (h0/w = 0.5, dx = 7.5 mm, h0/dx = 20; about 20-30 CPU-minutes) weekly.
 add_test(NAME fv.weir_steady_pipeline
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/weir_steady_pipeline.sh $<TARGET_FILE:nappe>
                  ${CMAKE_BINARY_DIR}/runs-ctest/fv_weir_steady_pipeline ${NAPPE_PYTHON})
@@ -47,4 +47,4 @@ add_test(NAME fv.weir_steady_head
          COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/weir_steady_head.sh $<TARGET_FILE:nappe>
                  ${CMAKE_BINARY_DIR}/runs-ctest/fv_weir_steady_head ${NAPPE_PYTHON}
                  ${CMAKE_SOURCE_DIR}/validation/weir_steady/study_rating.toml "h0/w = 0.5")
-set_tests_properties(fv.weir_steady_head PROPERTIES LABELS "nightly;fv" TIMEOUT 5400 SKIP_RETURN_CODE 77)
+set_tests_properties(fv.weir_steady_head PROPERTIES LABELS "weekly;fv" TIMEOUT 5400 SKIP_RETURN_CODE 77)

@@ -29,7 +29,14 @@ foreach(f ${NAPPE_STUDY_FILES})
   get_filename_component(_dir ${f} DIRECTORY)
   get_filename_component(_case ${_dir} NAME)
   get_filename_component(_stem ${f} NAME_WE)
-  set(_name nightly.${_case}.${_stem})
+  # A study over ~10 minutes on the two cores is a long pole: `# ctest-label: weekly` in its file
+  # moves it to the weekly set (ctest -L weekly), named weekly.<case>.<study>.
+  set(_label nightly)
+  file(STRINGS ${f} _label_line REGEX "^# ctest-label: (nightly|weekly)$")
+  if(_label_line)
+    string(REGEX REPLACE "^# ctest-label: " "" _label "${_label_line}")
+  endif()
+  set(_name ${_label}.${_case}.${_stem})
   add_test(NAME ${_name}
            COMMAND $<TARGET_FILE:nappe> study ${f} --out ${CMAKE_BINARY_DIR}/studies/${_case}_${_stem}
                    --pool ${CMAKE_BINARY_DIR}/studies/pool --adopt ${CMAKE_BINARY_DIR}/runs-ctest --jobs 2
@@ -42,15 +49,23 @@ foreach(f ${NAPPE_STUDY_FILES})
   if(_timeout_line)
     string(REGEX REPLACE "^# ctest-timeout: " "" _timeout "${_timeout_line}")
   endif()
-  set_tests_properties(${_name} PROPERTIES LABELS "nightly;study" TIMEOUT ${_timeout} SKIP_RETURN_CODE 77
+  set_tests_properties(${_name} PROPERTIES LABELS "${_label};study" TIMEOUT ${_timeout} SKIP_RETURN_CODE 77
                        DEPENDS ${_case} RESOURCE_LOCK nappe_cores ENVIRONMENT "OMP_WAIT_POLICY=passive")
-  list(APPEND _nappe_nightly_studies ${_name})
+  list(APPEND _nappe_${_label}_studies ${_name})
 endforeach()
 add_test(NAME nightly.report
          COMMAND ${CMAKE_COMMAND} -DNAPPE=$<TARGET_FILE:nappe> -DPYTHON=${NAPPE_PYTHON}
                  -DSOURCE=${CMAKE_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR} -DSTUDIES=${CMAKE_BINARY_DIR}/studies
                  -DOUT=${CMAKE_BINARY_DIR}/verification-report.pdf -P ${CMAKE_SOURCE_DIR}/reports/report.cmake)
 set_tests_properties(nightly.report PROPERTIES LABELS "nightly" TIMEOUT 900 DEPENDS "${_nappe_nightly_studies}"
+                     RESOURCE_LOCK nappe_cores ENVIRONMENT "OMP_WAIT_POLICY=passive")
+# The weekly set ends with the same report, from every study folder the nightly and the weekly
+# left in build/studies.
+add_test(NAME weekly.report
+         COMMAND ${CMAKE_COMMAND} -DNAPPE=$<TARGET_FILE:nappe> -DPYTHON=${NAPPE_PYTHON}
+                 -DSOURCE=${CMAKE_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR} -DSTUDIES=${CMAKE_BINARY_DIR}/studies
+                 -DOUT=${CMAKE_BINARY_DIR}/verification-report.pdf -P ${CMAKE_SOURCE_DIR}/reports/report.cmake)
+set_tests_properties(weekly.report PROPERTIES LABELS "weekly" TIMEOUT 900 DEPENDS "${_nappe_weekly_studies}"
                      RESOURCE_LOCK nappe_cores ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 # fast;study  map_fast: the small stability map (map_fast.toml: 2 walls x 2 impact speeds,

@@ -1,4 +1,4 @@
-"""Forges a nappe restart file (run/checkpoint.cpp, format version 4) with a VALID checksum:
+"""Forges a nappe restart file (run/checkpoint.cpp, format version 5) with a VALID checksum:
    forge_restart.py IN OUT WHAT   WHAT: time | negative_step | nan_position | duplicate_id |
                                         negative_density | outside_domain | moved_wall | list_position |
                                         snapshot_name
@@ -9,7 +9,7 @@ import sys
 
 src, dst, what = sys.argv[1], sys.argv[2], sys.argv[3]
 b = bytearray(open(src, "rb").read()[:-8])  # without the old checksum
-assert b[:8] == b"NAPPERST" and struct.unpack_from("<I", b, 8)[0] == 4, "not a version-4 restart file"
+assert b[:8] == b"NAPPERST" and struct.unpack_from("<I", b, 8)[0] == 5, "not a version-5 restart file"
 pos = 12 + 8  # magic, version, fingerprint
 T_AT, STEP_AT = pos, pos + 8
 pos += 8 * 20  # t step next_event lost penetrated max_dev dt_min dt_max pairs evaluations list_builds steps_redone,

@@ -31,10 +31,13 @@ for f in "$out"/ref/snapshot_*.vtp; do same "$f" "$out/a/$(basename "$f")"; done
 diff <(metrics "$out/ref") <(metrics "$out/a") >&2 || fail "summary.json of the resumed run differs"
 echo "stop at step 700 + resume: identical"
 
-# A run that stops when steady (on the column `lost`, steady from the start, so that it stops at
-# min_time = 0.6 s: the mechanism, not the physics): stopped before, resumed, it stops at the same
-# time with the same files; resuming the finished run only reports it again.
-steady_run() { run --set 'steady.metrics=["lost"]' --set steady.min_time=0.6 --threads 2 --checkpoint-every 0.3 "$@"; }
+# A run that stops when steady (on the gauge, with tolerances no reading exceeds, so that it
+# stops at min_time = 0.6 s: the mechanism, not the physics): stopped before, resumed, it stops at
+# the same time with the same files; resuming the finished run only reports it again.
+steady_run() {
+  run --set 'steady.metrics=["weir.h0_gauge"]' --set steady.min_time=0.6 --set steady.tolerance=1 \
+    --set steady.fluctuation=1e9 --set steady.storage=1e9 --threads 2 --checkpoint-every 0.3 "$@"
+}
 expect_rc 0 steady_run --out "$out/s"
 /usr/bin/python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['steady'] is True and j['t_steady'] == 0.6 and j['metrics']['t_reached'] == 0.6, (j['steady'], j['t_steady'])" "$out/s/summary.json" || fail "the run did not stop when steady"
 NAPPE_STOP_AFTER_STEPS=500 expect_rc 5 steady_run --out "$out/s2"

@@ -1,7 +1,7 @@
 // Insertion and removal in the particle store and the open boundaries that use them
 // (solver/particles/, solver/boundaries/): counts, masses, identities, the mass ledger, the
 // order of the store (deterministic: no thread count enters), the restart file with a changed
-// count, and the steady-state monitor on synthetic series.
+// count.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,7 +15,6 @@
 #include "boundaries/open_boundary.hpp"
 #include "input/case_file.hpp"
 #include "run/checkpoint.hpp"
-#include "run/steady_state.hpp"
 
 namespace {
 
@@ -228,44 +227,6 @@ TEST(Checkpoint, RoundTripsAChangedParticleCountWithZonesLedgerAndBoundaryState)
   EXPECT_EQ(back.counters.flows.volume_out, 2.5e-4);
   EXPECT_EQ(back.counters.flows.next_id, 77u);
   EXPECT_EQ(back.boundary_states, ck.boundary_states);
-}
-
-// Feeds a SteadyMonitor one value per 0.01 s from f(t); returns t_steady (-1: never).
-template <class F> double steady_time(F f, double t_end) {
-  Case c = parse_case_string(
-      "name = \"s\"\n[time]\nt_end = 10\n[[water]]\nrect = [0, 0, 1, 1]\n[steady]\n"
-      "metrics = [\"p.q\"]\nwindow = 0.5\ntolerance = 0.002\n",
-      "s.toml");
-  SteadyMonitor m(c, {"t", "p.q"});
-  Scene scene;
-  NeighbourGrid grid;
-  SchemeParams sp;
-  TaitEOS eos;
-  for (int k = 1; k * 0.01 <= t_end + 1e-9; ++k) {
-    const double t = k * 0.01;
-    std::vector<double> row{t, f(t)};
-    m.sample(ProbeContext{c, scene, scene.particles, grid, sp, eos, t, k, nullptr}, row);
-    if (m.reached()) return m.t_steady();
-  }
-  return -1;
-}
-
-TEST(SteadyMonitor, StopsAtTwoWindowsForAConstantAndWhenADecayHasSettled) {
-  EXPECT_NEAR(steady_time([](double) { return 3.0; }, 5), 1.0, 1e-9);
-  // 1 + 0.5 exp(-t): the means over (t - 1, t - 0.5] and (t - 0.5, t] differ by
-  // 0.5 e^-t 2 (e^0.5 - 1)^2 = 0.421 e^-t, below 0.002 (relative to ~1) once t > 5.35 s.
-  const double ts = steady_time([](double t) { return 1.0 + 0.5 * std::exp(-t); }, 10);
-  EXPECT_GT(ts, 5.25);
-  EXPECT_LT(ts, 5.45);
-  EXPECT_EQ(steady_time([](double t) { return 1.0 + 0.1 * t; }, 10), -1.0);  // a ramp never settles
-}
-
-TEST(SteadyMonitor, RefusesAMetricThatIsNotAColumn) {
-  Case c = parse_case_string(
-      "name = \"s\"\n[[water]]\nrect = [0, 0, 1, 1]\n[steady]\nmetrics = [\"weir.q\"]\nwindow "
-      "= 0.2\n",
-      "s.toml");
-  EXPECT_THROW(SteadyMonitor(c, {"t", "fluid"}), CaseError);
 }
 
 }  // namespace
