@@ -1,5 +1,6 @@
 # nappe_case_test(NAME <test> CASE <case dir> LABELS <labels> [ARGS <nappe run args>...])
-# Runs `nappe run <case> --strict --quiet --out runs-ctest/<test> ARGS`: the test passes when
+# Runs `nappe run <case> --strict --quiet --force --out runs-ctest/<test> ARGS` (--force: the
+# previous ctest run in that folder is moved into its .previous/): the test passes when
 # the run completes and every check the case file declares holds. The case file is the
 # single declaration of inputs and expected figures (MOOSE-style): ctest and the report read
 # the same checks.
@@ -9,7 +10,7 @@ function(nappe_case_test)
     set(T_TIMEOUT 1500)
   endif()
   add_test(NAME ${T_NAME}
-           COMMAND $<TARGET_FILE:nappe> run ${T_CASE} --strict --quiet --out ${CMAKE_BINARY_DIR}/runs-ctest/${T_NAME} ${T_ARGS})
+           COMMAND $<TARGET_FILE:nappe> run ${T_CASE} --strict --quiet --force --out ${CMAKE_BINARY_DIR}/runs-ctest/${T_NAME} ${T_ARGS})
   set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
                        ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endfunction()

@@ -5,5 +5,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/build.sh
 export OMP_WAIT_POLICY=passive
-build/solver/nappe run weir --out runs/weir "$@"
+build/solver/nappe run weir --out runs/weir --force "$@"  # --force: an earlier run there goes to runs/weir/.previous
 /usr/bin/python3 reports/weir_figures.py runs/weir

@@ -49,6 +49,9 @@ const bool registered = register_command([](CLI::App& app) {
   sub->add_flag("--mesh-only", a->opt.mesh_only, "write the case, mesh it (blockMesh, subsetMesh, checkMesh), stop");
   sub->add_flag("--skip-missing", a->skip_missing, "exit 77 (skip) when OpenFOAM is not installed");
   sub->add_flag("--quiet", a->quiet, "no progress lines");
+  sub->add_flag("--force", a->opt.force,
+                "--out holds another run's files (SPH or FV): move them into --out/.previous (an earlier "
+                ".previous is removed) instead of refusing");
   return CommandEntry{sub, [a]() -> int {
                         if (!fv::find_openfoam()) {
                           std::fprintf(stderr, "nappe%s fv: %s%s\n",

@@ -105,7 +105,8 @@ struct CaseOptions {
   double dx = 0, t_end = 0, checkpoint_every = 0;
   std::vector<std::string> sets;
   int threads = 0;
-  bool quiet = false, strict = false, resume = false;
+  bool quiet = false, strict = false, resume = false, force = false;
+  int held_lock_fd = -1;
 };
 
 void add_run_command(CLI::App& app, CaseOptions& o) {
@@ -121,6 +122,12 @@ void add_run_command(CLI::App& app, CaseOptions& o) {
   run->add_option("--checkpoint-every", o.checkpoint_every, "simulated seconds between restart files")
       ->check(kNonNegative);
   run->add_flag("--resume", o.resume, "continue the run in --out from its restart file");
+  run->add_flag("--force", o.force,
+                "--out holds another run's files: move them into --out/.previous (an earlier .previous is "
+                "removed: one earlier run is kept) instead of refusing; a --resume keeps its own files and moves "
+                "the others the same way");
+  run->add_option("--held-lock-fd", o.held_lock_fd, "the run folder's lock, handed down by `nappe study`")
+      ->group("");  // hidden: the study's child runs only
   run->add_flag("--quiet", o.quiet, "no progress line");
   run->add_flag("--strict", o.strict, "exit with code 3 when a check fails");
 }
@@ -187,6 +194,8 @@ RunOptions run_options(const CaseOptions& o, const Case& c) {
   opt.strict = o.strict;
   opt.checkpoint_every = o.checkpoint_every;
   opt.resume = o.resume;
+  opt.force = o.force;
+  opt.held_lock_fd = o.held_lock_fd;
   return opt;
 }
 

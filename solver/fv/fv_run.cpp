@@ -245,7 +245,8 @@ int run_fv(const Case& c, const FvOptions& opt) {
     throw CaseError(fmt::format("{}: the FV mesh (top at {} m) holds {} cells: raise --top or use a smaller dx",
                                 c.source_path, g.y1(), g.fluid_cells()));
   const fs::path out = fs::absolute(opt.out_dir), foam = out / "openfoam";
-  const OutputLock lock = prepare_output_folder(c, out.string(), false);  // not the case's folder, ours alone
+  const OutputLock lock =
+      prepare_output_folder(c, out.string(), {false, opt.force});  // not the case's folder, ours alone
   fs::remove_all(foam);
   fs::create_directories(foam);
   const Plan plan = make_plan(c, g, c.t_end);

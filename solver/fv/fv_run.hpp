@@ -25,6 +25,7 @@ struct FvOptions {
   double top = NAN;        // top of the mesh (the atmosphere patch); NaN: the domain top
   bool mesh_only = false;  // stop after checkMesh and the initial fields
   bool progress = true;
+  bool force = false;  // a folder of another run (SPH or FV): its files moved aside, not refused
 };
 
 // Exit codes beyond ExitCode's: OpenFOAM not installed (2, like bad input), or, with the

@@ -16,19 +16,18 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <map>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <utility>
 
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include "geometry/scene.hpp"
+#include "harness/run_files.hpp"
 #include "input/case_file.hpp"
 #include "io/checked_file.hpp"
+#include "run/output_lock.hpp"
 #include "version.hpp"
 
 extern char** environ;
@@ -46,14 +45,6 @@ std::string self_exe() {
   return ec ? std::string("nappe") : p.string();
 }
 
-nlohmann::json read_json(const fs::path& p) {
-  std::ifstream in(p);
-  if (!in) return nullptr;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const std::exception&) { return nullptr; }
-}
-
 std::string last_line(const fs::path& p) {
   std::ifstream in(p);
   std::string line, last;
@@ -66,27 +57,11 @@ std::string last_line(const fs::path& p) {
   return last;
 }
 
-// The resolved TOML without its comment lines (the first names the source path: not an input).
-std::string strip_comments(std::istream& in) {
-  std::string line, text;
-  while (std::getline(in, line))
-    if (line.rfind("#", 0) != 0) text += line + "\n";
-  return text;
-}
-
-// The solver build that ran a case: the last line of the text the inputs hash is taken of.
-std::string build_line(const std::string& version, const std::string& commit) {
-  return fmt::format("# nappe {} {}\n", version, commit);
-}
-
 // What the inputs hash is taken of: the resolved case and the solver's version and commit.
 std::string resolved_text(const Case& c) {
   std::istringstream in(resolved_toml(c));
   return strip_comments(in) + build_line(kVersion, kGitCommit);
 }
-
-// A run that produced a result: it completed or blew up (an interrupted run has not finished).
-bool finished(std::optional<RunStatus> s) { return s == RunStatus::completed || s == RunStatus::blew_up; }
 
 // The child's environment: ours, with OMP_WAIT_POLICY=passive unless set (several runs share
 // the cores: spinning OpenMP threads would slow every other run down).
@@ -101,7 +76,12 @@ std::vector<std::string> child_environment() {
   return env;
 }
 
-pid_t spawn(const std::vector<std::string>& args, const fs::path& log, const std::vector<std::string>& extra_env) {
+// The descriptor number at which a child finds its run folder's lock (`--held-lock-fd 3`).
+constexpr int kChildLockFd = 3;
+
+// Starts argv with its output in `log`, the run folder's lock `lock_fd` at kChildLockFd.
+pid_t spawn(const std::vector<std::string>& args, const fs::path& log, const std::vector<std::string>& extra_env,
+            int lock_fd) {
   std::vector<char*> argv, envp;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -114,9 +94,12 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& log, const std
   posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  const int from = lock_fd == kChildLockFd ? ::fcntl(lock_fd, F_DUPFD_CLOEXEC, kChildLockFd + 1) : lock_fd;
+  posix_spawn_file_actions_adddup2(&fa, from, kChildLockFd);  // dup2: no close-on-exec
   pid_t pid = -1;
   const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), envp.data());
   posix_spawn_file_actions_destroy(&fa);
+  if (from != lock_fd) ::close(from);
   if (rc != 0) throw std::runtime_error(fmt::format("cannot start {}: {}", args[0], std::strerror(rc)));
   return pid;
 }
@@ -143,8 +126,13 @@ double child_cpu_seconds(pid_t pid) {
 // Fills r from the folder's summary.json (after a run or for a reuse).
 void read_back(RunResult& r) {
   r.summary = read_json(fs::path(r.folder) / "summary.json");
+  const std::string problem = r.summary.is_null() ? "" : summary_problem(r.summary);
+  if (!problem.empty()) r.summary = nullptr;
   r.run_status = r.summary.is_object() ? run_status_named(r.summary.value("status", "")) : std::nullopt;
-  if (r.run_status) {
+  if (!problem.empty()) {
+    r.status = "error";
+    r.message = fmt::format("{}/summary.json is not a summary of nappe run: {}", r.folder, problem);
+  } else if (r.run_status) {
     r.status = name_of(*r.run_status);
     r.stop_cause = stop_cause_named(r.summary.value("stop_cause", "none")).value_or(StopCause::none);
     r.message = r.summary.value("diagnosis", std::string());
@@ -165,102 +153,6 @@ int available_cores() {
 }
 
 std::string resolved_inputs(const RunRequest& r) { return resolved_text(load_case(r.case_path, r.overrides)); }
-
-std::string folder_hash(const std::string& folder) {
-  const nlohmann::json s = read_json(fs::path(folder) / "summary.json");
-  std::ifstream in(fs::path(folder) / "case.toml");
-  if (!s.is_object() || !in) return "";
-  return inputs_hash(strip_comments(in) + build_line(s.value("version", ""), s.value("commit", "")));
-}
-
-std::string inputs_hash(const std::string& text) {
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a, 64 bit: stable across builds and machines
-  for (unsigned char ch : text) {
-    h ^= ch;
-    h *= 1099511628211ULL;
-  }
-  return fmt::format("{:016x}", h);
-}
-
-// Run folders elsewhere (--adopt) by inputs hash: completed or blown-up runs only; each with its
-// resolved case and build, to say why a run of the same case is not adopted (not_adopted_because).
-AdoptIndex adoptable_runs(const RunnerOptions& opt) {
-  AdoptIndex index;
-  for (const auto& top : opt.adopt) {
-    std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(top, ec); !ec && it != fs::recursive_directory_iterator();
-         it.increment(ec)) {
-      if (it.depth() > 3) {
-        it.disable_recursion_pending();
-        continue;
-      }
-      std::error_code file_ec;  // a symlink loop or a dangling link in the tree is not a run: skipped
-      if (it->path().filename() != "summary.json" || !it->is_regular_file(file_ec)) continue;
-      const std::string folder = it->path().parent_path().string();
-      const nlohmann::json sm = read_json(it->path());
-      if (!sm.is_object() || !finished(run_status_named(sm.value("status", "")))) continue;
-      const std::string h = folder_hash(folder);
-      if (h.empty()) continue;
-      index.by_hash.emplace(h, folder);
-      std::ifstream in(fs::path(folder) / "case.toml");
-      const std::string build = fmt::format("nappe {} ({})", sm.value("version", "?"), sm.value("commit", "?"));
-      index.runs.push_back({folder, build, strip_comments(in)});
-    }
-  }
-  return index;
-}
-
-namespace {
-
-// The lines of a resolved case as "[table] key = value" (each key with the table it sits in).
-std::multiset<std::string> keyed_lines(const std::string& text) {
-  std::multiset<std::string> out;
-  std::istringstream in(text);
-  std::string line, table;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    if (line.front() == '[') table = line;
-    else out.insert(table + " " + line);
-  }
-  return out;
-}
-
-// The first line of the resolved case that starts with `key = ` ("" if none).
-std::string line_of(const std::string& text, const std::string& key) {
-  const auto at = text.find("\n" + key + " = ");
-  return at == std::string::npos ? "" : text.substr(at + 1, text.find('\n', at + 1) - at - 1);
-}
-
-// The keys (with their table) of the lines in which two resolved cases differ, at most four.
-std::string differing_keys(const std::string& a, const std::string& b) {
-  const std::multiset<std::string> la = keyed_lines(a), lb = keyed_lines(b);
-  std::vector<std::string> only;
-  std::set_symmetric_difference(la.begin(), la.end(), lb.begin(), lb.end(), std::back_inserter(only));
-  std::set<std::string> keys;
-  for (const auto& l : only) keys.insert(l.substr(0, l.find(" = ")));
-  std::vector<std::string> first(keys.begin(), std::next(keys.begin(), std::min<std::ptrdiff_t>(4, keys.size())));
-  if (keys.size() > 4) first.emplace_back("...");
-  return fmt::format("{}", fmt::join(first, ", "));
-}
-
-// Why no adopted run fits a request when one of them ran the same case, or the same case name at
-// the same dx: another build, or these keys differ ("" when none of them is such a run).
-std::string not_adopted_because(const AdoptIndex& index, const std::string& resolved) {
-  const std::string line = build_line(kVersion, kGitCommit);
-  const std::string case_only = resolved.substr(0, resolved.size() - line.size());
-  for (const auto& r : index.runs)
-    if (r.case_text == case_only)
-      return fmt::format("not adopted: {} has the same resolved case but was run by {}, this is nappe {} ({})",
-                         r.folder, r.build, kVersion, kGitCommit);
-  const std::string name = line_of("\n" + case_only, "name"), dx = line_of(case_only, "dx");
-  for (const auto& r : index.runs)
-    if (!name.empty() && line_of("\n" + r.case_text, "name") == name && line_of(r.case_text, "dx") == dx)
-      return fmt::format("not adopted: {} is this case at this dx, but its resolved case differs in: {}", r.folder,
-                         differing_keys(r.case_text, case_only));
-  return "";
-}
-
-}  // namespace
 
 // Reuse a result of the same inputs in the pool: a summary that completed or blew up; a crash
 // (internal error, signal); a run stopped at a time limit at least as long as this one's, or
@@ -311,28 +203,66 @@ void record_child_end(const RunRequest& req, const RunnerOptions& opt, int wstat
   write_file((fs::path(r.folder) / "harness_result.json").string(), res.dump(2) + "\n");
 }
 
-// Starts `nappe run` for a request in its (emptied) folder, with its inputs recorded beside it.
-pid_t start_child(const RunRequest& req, const RunResult& r, const RunnerOptions& opt, const std::string& exe,
-                  const std::string& resolved) {
+// A folder whose lock another process holds: neither run, nor reused, nor deleted.
+void mark_locked(RunResult& r, const std::string& who) {
+  r.status = "locked";
+  r.exit_code = -1;
+  r.message = fmt::format(
+      "its run folder is in use by another run ({} holds {}/.nappe.lock): not run, not deleted; run the study "
+      "again once it has ended",
+      who, r.folder);
+}
+
+// Starts `nappe run` for a request in its folder under the folder's lock (taken here unless
+// the caller holds it: `lock` keeps it until the child's end is recorded), the earlier files
+// moved into .previous, the inputs recorded beside it. No child when another process holds
+// the lock (r: locked), a result of these inputs came meanwhile (r: reused), or the lock file
+// is refused (r: error).
+std::optional<pid_t> start_child(const RunRequest& req, RunResult& r, const RunnerOptions& opt, const std::string& exe,
+                                 const std::string& resolved, OutputLock& lock) {
   const fs::path dir(r.folder);
-  std::error_code ec;
-  fs::remove_all(dir, ec);  // a stale or partial run of the same inputs
-  fs::create_directories(dir);
+  int fd = opt.held_lock_fd;
+  try {
+    if (fd < 0) {
+      std::string who;
+      lock = lock_run_folder(r.folder, false, &who);
+      if (!lock.held()) {
+        mark_locked(r, who);
+        return std::nullopt;
+      }
+      fd = lock.fd();
+      if (reuse_pool_result(req, opt, r)) return std::nullopt;  // done meanwhile by another study
+    }
+    move_aside(r.folder, {});  // a stale or partial run of the same inputs: kept in .previous
+  } catch (const std::exception& e) {
+    r.status = "error";
+    r.exit_code = -1;
+    r.message = fmt::format("run folder {}: {}", r.folder, e.what());
+    return std::nullopt;
+  }
   const nlohmann::json j{{"hash", r.hash},
                          {"case_path", req.case_path},
                          {"overrides", req.overrides},
                          {"nappe", {{"version", kVersion}, {"commit", kGitCommit}}},
                          {"resolved", resolved}};
   write_file((dir / "study_inputs.json").string(), j.dump(2) + "\n");
-  std::vector<std::string> args{exe,      "run",     req.case_path, "--out",
-                                r.folder, "--quiet", "--threads",   std::to_string(opt.threads)};
+  std::vector<std::string> args{exe,
+                                "run",
+                                req.case_path,
+                                "--out",
+                                r.folder,
+                                "--quiet",
+                                "--held-lock-fd",
+                                fmt::format("{}", kChildLockFd),
+                                "--threads",
+                                std::to_string(opt.threads)};
   for (const auto& o : req.overrides) {
     args.push_back("--set");
     args.push_back(o);
   }
   std::vector<std::string> env;
   if (req.step_budget > 0) env.push_back(fmt::format("NAPPE_STOP_AFTER_STEPS={}", req.step_budget));
-  return spawn(args, dir / "run.log", env);
+  return spawn(args, dir / "run.log", env, fd);
 }
 
 // None finished: stop the runs over their CPU time (SIGTERM, then SIGKILL 10 s later).
@@ -357,21 +287,55 @@ void stop_runs_over_time(const std::map<pid_t, std::pair<std::size_t, Clock::tim
 
 namespace {
 
+// CPU seconds per unit of resolve_request's cost estimate (estimated particles x estimated
+// steps, N t_end c0 / (cfl h)), from recorded one-thread runs of bench/results.json: the weir
+// to 1 s at 2 cm (8.73 CPU-s for 8.31e6 units: 1.05e-6) and at 1 cm (70.9 CPU-s for 5.80e7:
+// 1.22e-6). The README's "Progress of a study" says how it is used.
+constexpr double kCpuSecondsPerCostUnit = 1.1e-6;
+
 // run_all's progress lines: one per request as it is settled (reused, pending, failed to
-// resolve, or its run ended), with the diagnosis of one that did not complete.
+// resolve, or its run ended), with the diagnosis of one that did not complete; after each run
+// that ran, the study's own progress: runs done of those to run, CPU seconds so far and the
+// estimate of the rest (the cost estimate of each run, scaled by what the runs done so far
+// took against their estimate).
 class ProgressLines {
  public:
   ProgressLines(const std::vector<RunRequest>& reqs, const std::vector<RunResult>& out, bool quiet)
-      : reqs_(reqs), out_(out), quiet_(quiet) {}
+      : reqs_(reqs), out_(out), quiet_(quiet), cost_(reqs.size(), 0.0) {}
+  // The runs to do, with their estimated cost: the study's estimate, said once.
+  void plan(const std::vector<std::pair<double, std::size_t>>& todo) {
+    for (const auto& [cost, i] : todo) cost_[i] = cost;
+    to_run_ = todo.size();
+    for (const auto& t : todo) cost_left_ += t.first;
+    if (quiet_ || todo.empty()) return;
+    std::printf("%zu of %zu runs to run, estimated %.0f CPU-s in all\n", to_run_, reqs_.size(),
+                cost_left_ * kCpuSecondsPerCostUnit);
+    std::fflush(stdout);
+  }
   void report(std::size_t i) {
     ++done_;
-    if (quiet_) return;
     const RunResult& r = out_[i];
+    const bool ran = cost_[i] > 0 && r.seconds > 0;  // a child ran (not locked, not reused meanwhile)
+    cost_left_ -= cost_[i];
+    if (ran) {
+      ++ran_;
+      const double cpu = r.summary.is_object() ? r.summary.value("cpu_seconds", 0.0) : 0.0;
+      if (cpu > 0) {
+        cpu_ += cpu;
+        cost_measured_ += cost_[i];
+      }
+    }
+    if (quiet_) return;
     std::string what = r.reused ? "reused" : r.status == "pending" ? "to run" : fmt::format("{:.1f} s", r.seconds);
     std::printf("[%zu/%zu] %-40s %-10s %-8s %s\n", done_, reqs_.size(), reqs_[i].label.c_str(), r.status.c_str(),
                 what.c_str(), fs::path(r.folder).filename().c_str());
     if (!r.message.empty() && (r.run_status != RunStatus::completed || r.timed_out || r.stalled))
       std::printf("        %s\n", r.message.c_str());
+    if (ran) {
+      const double rate = cost_measured_ > 0 ? cpu_ / cost_measured_ : kCpuSecondsPerCostUnit;
+      std::printf("        study: %zu of %zu runs done, %.0f CPU-s so far, about %.0f CPU-s to go\n", ran_, to_run_,
+                  cpu_, std::max(0.0, cost_left_) * rate);
+    }
     std::fflush(stdout);
   }
 
@@ -379,13 +343,15 @@ class ProgressLines {
   const std::vector<RunRequest>& reqs_;
   const std::vector<RunResult>& out_;
   const bool quiet_;
-  std::size_t done_ = 0;
+  std::vector<double> cost_;  // estimated cost of each run to run (0: settled without a run)
+  std::size_t done_ = 0, ran_ = 0, to_run_ = 0;
+  double cost_left_ = 0, cost_measured_ = 0, cpu_ = 0;
 };
 
 // One request resolved: its resolved inputs (`text`), hash and folder, and settled when it
 // needs no run: a case that does not load (error), a result of the same inputs in the pool or
-// in an --adopt folder (reused), --dry-run (pending). Else the estimated cost of its run,
-// particles x steps: N t_end c0 / (cfl h).
+// in an --adopt folder (reused). Else the estimated cost of its run, particles x steps:
+// N t_end c0 / (cfl h) (with --dry-run it is also settled: pending).
 std::optional<double> resolve_request(const RunRequest& req, const RunnerOptions& opt, const AdoptIndex& adoptable,
                                       std::string& text, RunResult& r) {
   Case c;
@@ -400,6 +366,10 @@ std::optional<double> resolve_request(const RunRequest& req, const RunnerOptions
   }
   r.hash = inputs_hash(text);
   r.folder = (fs::absolute(opt.pool) / (c.name + "-" + r.hash)).string();
+  if (std::string who; opt.held_lock_fd < 0 && run_folder_in_use(r.folder, &who)) {
+    mark_locked(r, who);  // another run is writing it: its files are no result yet
+    return std::nullopt;
+  }
   if (reuse_pool_result(req, opt, r)) return std::nullopt;
   if (auto a = adoptable.by_hash.find(r.hash); a != adoptable.by_hash.end() && !opt.force) {
     r.folder = fs::absolute(a->second).string();
@@ -410,11 +380,11 @@ std::optional<double> resolve_request(const RunRequest& req, const RunnerOptions
   }
   const std::string why = opt.force ? "" : not_adopted_because(adoptable, text);
   if (opt.dry_run) {
-    r.status = "pending";
+    r.status = "pending";  // settled, but its cost is the dry run's estimate
     r.message = why;
-    return std::nullopt;
+  } else if (!why.empty() && !opt.quiet) {
+    std::printf("%s: %s\n", req.label.c_str(), why.c_str());
   }
-  if (!why.empty() && !opt.quiet) std::printf("%s: %s\n", req.label.c_str(), why.c_str());
   return estimate_particle_count(c) * c.t_end * c.effective_c0() / (c.effective_cfl() * c.h());
 }
 
@@ -428,11 +398,19 @@ void run_children(std::vector<std::pair<double, std::size_t>> todo, const std::v
   std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;  // index, start
   std::map<pid_t, Clock::time_point> killed;                           // when SIGTERM was sent
   std::size_t next = 0;
+  std::map<pid_t, OutputLock> locks;  // each child's run folder
   while (next < todo.size() || !running.empty()) {
     while (next < todo.size() && int(running.size()) < std::max(1, opt.jobs)) {
       const std::size_t i = todo[next++].second;
-      running[start_child(reqs[i], out[i], opt, exe, texts[i])] = {i, Clock::now()};
+      OutputLock lock;
+      if (const std::optional<pid_t> pid = start_child(reqs[i], out[i], opt, exe, texts[i], lock)) {
+        running[*pid] = {i, Clock::now()};
+        locks[*pid] = std::move(lock);
+      } else {
+        progress.report(i);
+      }
     }
+    if (running.empty()) continue;
     int wstatus = 0;
     const pid_t pid = waitpid(-1, &wstatus, opt.timeout_s > 0 ? WNOHANG : 0);
     if (pid == 0) {  // none finished: stop the runs over their CPU time, then look again shortly
@@ -451,6 +429,7 @@ void run_children(std::vector<std::pair<double, std::size_t>> todo, const std::v
     RunResult& r = out[i];
     r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     record_child_end(reqs[i], opt, wstatus, r);
+    locks.erase(pid);  // the end recorded: the folder is free
     progress.report(i);
   }
 }
@@ -465,10 +444,12 @@ std::vector<RunResult> run_all(const std::vector<RunRequest>& reqs, const Runner
   std::vector<std::pair<double, std::size_t>> todo;  // (estimated cost, index)
   std::vector<std::string> texts(reqs.size());
   for (std::size_t i = 0; i < reqs.size(); ++i) {
-    if (const std::optional<double> cost = resolve_request(reqs[i], opt, adoptable, texts[i], out[i]))
-      todo.emplace_back(*cost, i);
-    else progress.report(i);
+    const std::optional<double> cost = resolve_request(reqs[i], opt, adoptable, texts[i], out[i]);
+    if (cost) todo.emplace_back(*cost, i);
+    if (!cost || opt.dry_run) progress.report(i);
   }
+  progress.plan(todo);  // the estimate of the runs to run (also of a dry run's)
+  if (opt.dry_run) return out;
   // 2. Run them.
   run_children(std::move(todo), reqs, texts, opt, out, progress);
   return out;

@@ -33,7 +33,8 @@ struct RunResult {
   bool reused = false;                     // summary.json with the same inputs was already there
   int exit_code = -1;                      // of `nappe run` (0 ok, 2 bad input, 4 blew up, ...)
   std::string status;                      // the run's status name (run/run_status.hpp), or the harness's:
-                                           // error (no summary), pending, timed_out, stalled
+                                           // error (no summary), pending, timed_out, stalled, locked (its
+                                           // folder is in use by another run: not run, not deleted)
   std::optional<RunStatus> run_status;     // summary.json's status; none when there is no summary
   StopCause stop_cause = StopCause::none;  // summary.json's stop_cause of an interrupted run
   std::string message;                     // diagnosis or the last line of run.log
@@ -54,6 +55,9 @@ struct RunnerOptions {
                                    // run there with the same inputs hash is used, not rerun
   double timeout_s = 0;            // > 0: a run that has used this many CPU seconds gets
                                    // SIGTERM (10 s later SIGKILL) and counts as timed out
+  int held_lock_fd = -1;           // >= 0: the caller holds the lock of the (one) request's run
+                                   // folder on this descriptor (a Slurm task); else run_all takes
+                                   // each folder's lock (run/output_lock) before it runs in it
 };
 
 // The resolved inputs of a request and their hash (throws CaseError on a bad case/override).
@@ -76,7 +80,12 @@ struct AdoptIndex {
 };
 AdoptIndex adoptable_runs(const RunnerOptions& opt);
 
-// Runs every request (`jobs` at a time, the most expensive first); results in the order of the vector.
+// Runs every request (`jobs` at a time, the most expensive first); results in the order of the
+// vector. A run folder is run in only under its lock (run/output_lock.hpp), held from the
+// decision to run until the run's end is recorded and handed to the `nappe run` child; a
+// folder whose lock another process holds is neither run nor reused nor deleted: "locked".
+// The earlier files of a folder that is run again are moved into its .previous/, as
+// `nappe run --force` does.
 std::vector<RunResult> run_all(const std::vector<RunRequest>& requests, const RunnerOptions& opt);
 
 // The number of cores this process may use (sched_getaffinity), at least 1.

@@ -4,11 +4,13 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -45,6 +47,25 @@ SlurmSpec resources(const StudySpec& spec, const StudyOptions& opt, const SlurmO
   return r;
 }
 
+// Every string written into a job script is one line of text: a newline (or another control
+// character) would end the comment or the #SBATCH line it sits in and start a command run on
+// the compute node. Checked here, where the script is written, whatever checked it before.
+const std::string& script_text(const std::string& s) {
+  for (unsigned char ch : s)
+    if (ch < 0x20 || ch == 0x7f)
+      throw StudyError(
+          fmt::format("'{}' holds a control character: it cannot go into a Slurm job script", json(s).dump()));
+  return s;
+}
+
+// Slurm's job name: the study's name with every character but letters, digits and _ . - as _.
+std::string job_name(const std::string& study) {
+  std::string s = "nappe-" + study;
+  for (char& ch : s)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '.' && ch != '-') ch = '_';
+  return s;
+}
+
 // "#SBATCH" lines shared by both scripts.
 std::string directives(const SlurmSpec& r, const std::string& name, const std::string& out, const std::string& log,
                        int cpus) {
@@ -61,12 +82,11 @@ std::string array_script(const json& m, const SlurmSpec& r, const std::string& d
   std::string s = fmt::format(
       "#!/bin/bash\n# nappe study {}: {} runs to do, one array task each (written by `nappe study "
       "--executor slurm`).\n# Task K runs entry K of {}/manifest.json.\n",
-      m["study"].get<std::string>(), tasks.size(), dir);
-  s += directives(r, "nappe-" + m["study"].get<std::string>(), m["out"], dir + "/logs/task-%a.log", r.cpus_per_task);
+      script_text(m["study"]), tasks.size(), script_text(dir));
+  s += directives(r, job_name(m["study"]), script_text(m["out"]), dir + "/logs/task-%a.log", r.cpus_per_task);
   s += fmt::format("#SBATCH --array=0-{}\n", tasks.size() - 1);
   if (!r.mem.empty()) s += "#SBATCH --mem=" + r.mem + "\n";
-  for (const auto& t : tasks)
-    s += fmt::format("#   task {:<4} {}\n", t["index"].get<int>(), t["label"].get<std::string>());
+  for (const auto& t : tasks) s += fmt::format("#   task {:<4} {}\n", t["index"].get<int>(), script_text(t["label"]));
   return s + fmt::format("exec {} study-task {} \"$SLURM_ARRAY_TASK_ID\"\n", slurm::shell_quote(m["nappe"]),
                          slurm::shell_quote(dir + "/manifest.json"));
 }
@@ -75,11 +95,12 @@ std::string assemble_script(const json& m, const SlurmSpec& r, const std::string
   std::string s = fmt::format(
       "#!/bin/bash\n# nappe study {}: study.json, study.csv and convergence.json once the array "
       "has ended, however its tasks ended.\n",
-      m["study"].get<std::string>());
-  s += directives(r, "nappe-" + m["study"].get<std::string>() + "-assemble", m["out"], dir + "/logs/assemble.log", 1);
-  s += "#SBATCH --dependency=afterany:" + array_job + "\n";
+      script_text(m["study"]));
+  s += directives(r, job_name(m["study"].get<std::string>() + "-assemble"), script_text(m["out"]),
+                  script_text(dir) + "/logs/assemble.log", 1);
+  s += "#SBATCH --dependency=afterany:" + script_text(array_job) + "\n";
   return s + fmt::format("exec {} study-assemble {} {}\n", slurm::shell_quote(m["nappe"]),
-                         slurm::shell_quote(dir + "/manifest.json"), array_job);
+                         slurm::shell_quote(dir + "/manifest.json"), slurm::shell_quote(array_job));
 }
 
 // A new folder per submission (two submissions of one study never share a manifest).
@@ -90,9 +111,14 @@ std::string submission_folder(const std::string& out) {
   return fmt::format("{}/slurm/{}-{}", out, stamp, ::getpid());
 }
 
+// A path of an #SBATCH line (--chdir, --output): no space, quote, backslash, '%' (Slurm's file
+// name patterns), '$' or control character.
 void check_path(const std::string& what, const std::string& p) {
-  if (p.find_first_of(" \t\n'\"") != std::string::npos)
-    throw StudyError(fmt::format("{} '{}' holds a space or a quote: Slurm's #SBATCH lines cannot carry it", what, p));
+  for (unsigned char ch : p)
+    if (ch <= 0x20 || ch == 0x7f || std::string_view("'\"\\%$`").find(char(ch)) != std::string_view::npos)
+      throw StudyError(fmt::format(
+          "{} {} holds a space, a quote, a control character or one of \\ % $ `: Slurm's #SBATCH lines cannot carry it",
+          what, json(p).dump()));
 }
 
 // Blocks until the jobs have left the queue, then reports the failed rows of study.json.

@@ -12,7 +12,7 @@
 //
 // Only runs that are not done are submitted (done: the runner's reuse by inputs hash finds a
 // run that completed or blew up), so submitting again runs what is missing or failed. A task
-// holds its run folder's lock (harness/run_lock) while it runs and skips a variant that
+// holds its run folder's lock (run/output_lock, the one lock of a run folder) while it runs and skips a variant that
 // another submission finished meanwhile. The assembled study.json has one row per variant
 // however its task ended: a failed, cancelled or killed task is a failed run with its exit
 // code, its Slurm state and the tail of its log.

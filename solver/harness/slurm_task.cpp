@@ -7,13 +7,12 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
-#include <memory>
 
 #include <fmt/format.h>
 
-#include "harness/run_lock.hpp"
 #include "harness/slurm_executor.hpp"
 #include "harness/slurm_scheduler.hpp"
+#include "run/output_lock.hpp"
 
 namespace nappe::harness {
 
@@ -92,13 +91,14 @@ int run_study_task(const std::string& manifest, int index) {
   // checkpoint and exits 5; this process must outlive it to record that in harness_result.json.
   std::signal(SIGTERM, on_termination);
   std::signal(SIGINT, on_termination);
-  auto lock = std::make_unique<RunLock>(folder, false);
-  if (!lock->locked()) {
-    std::printf("nappe study-task: %s: another submission is running this variant (%s held): waiting\n", label.c_str(),
-                lock->path().c_str());
+  // The run folder's one lock (run/output_lock.hpp), as the local study and `nappe run` take it.
+  std::string who;
+  OutputLock lock = lock_run_folder(folder, false, &who);
+  if (!lock.held()) {
+    std::printf("nappe study-task: %s: another run is in this variant's folder (%s holds %s/.nappe.lock): waiting\n",
+                label.c_str(), who.c_str(), folder.c_str());
     std::fflush(stdout);
-    lock.reset();
-    lock = std::make_unique<RunLock>(folder, true);
+    lock = lock_run_folder(folder, true);
   }
   if (folder_done(folder, hash)) {
     std::printf("nappe study-task: %s: done meanwhile by another submission: not run again (%s)\n", label.c_str(),
@@ -117,7 +117,8 @@ int run_study_task(const std::string& manifest, int index) {
   ro.pool = m["pool"];
   ro.jobs = 1;
   ro.threads = m["threads"];
-  ro.force = true;  // whether it is done was asked above, under the lock
+  ro.force = true;              // whether it is done was asked above, under the lock
+  ro.held_lock_fd = lock.fd();  // handed to the run
   const RunResult r = run_all({req}, ro).front();
   std::printf("nappe study-task: %s: ran: %s, exit code %d\n", label.c_str(), r.status.c_str(), r.exit_code);
   if (r.status == "completed" || r.status == "blew_up") return 0;

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -107,6 +108,14 @@ json critical_entry(const CriticalCflResult& r) {
           {"trials", trials}};
 }
 
+// A row of a run that gave no result: neither completed nor blew up (nor is it pending in a dry
+// run, or a critical-CFL trial that crashed or stalled: those are results of the bisection).
+bool failed_to_run(const json& r) {
+  const std::string st = r["status"];
+  const std::string outcome = r.value("outcome", "");
+  return st != "completed" && st != "blew_up" && st != "pending" && outcome != "crashed" && outcome != "stalled";
+}
+
 }  // namespace
 
 json begin_study(const StudySpec& spec, StudyOptions& opt, int threads) {
@@ -120,9 +129,21 @@ json begin_study(const StudySpec& spec, StudyOptions& opt, int threads) {
     throw StudyError(fmt::format("{}: case '{}': {}", spec.file, spec.case_arg, e.what()));
   }
   validate(spec, expand(spec));
+  for (const auto& a : opt.adopt) {  // a folder of run folders: a typo is an error, not "nothing adopted"
+    std::error_code ec;
+    if (!fs::is_directory(a, ec))
+      throw StudyError(
+          fmt::format("{}: --adopt '{}': {}", spec.file, a,
+                      fs::exists(a, ec) ? "not a folder (a folder of run folders is expected)" : "no such folder"));
+  }
   if (!opt.dry_run || opt.executor == "local") {  // a local dry run has always made the folders
-    fs::create_directories(opt.out);
-    fs::create_directories(opt.pool);
+    for (const std::string& dir : {opt.out, opt.pool}) {
+      std::error_code ec;
+      fs::create_directories(dir, ec);
+      if (ec)
+        throw WriteError(fmt::format("{}: study folder '{}' cannot be made: {}", spec.file, dir, ec.message()),
+                         ec.value());
+    }
   }
   return study;
 }
@@ -181,13 +202,15 @@ int finish_study(const StudySpec& spec, const StudyOptions& opt, json study, con
   double run_seconds = 0;
   for (const auto& r : rows) {
     reused += r["reused"].get<bool>();
-    const std::string st = r["status"];
-    const std::string outcome = r.value("outcome", "");
-    if (st != "completed" && st != "blew_up" && st != "pending" && outcome != "crashed" && outcome != "stalled")
-      ++failed;
+    failed += failed_to_run(r);
     if (r["costs"].contains("wall_seconds") && r["costs"]["wall_seconds"].is_number())
       run_seconds += r["costs"]["wall_seconds"].get<double>();
   }
+  if (opt.quiet)  // no progress lines, but a run that could not run (or its folder was locked) is named
+    for (const auto& r : rows)
+      if (failed_to_run(r))
+        std::fprintf(stderr, "nappe study: %s: %s: %s: %s\n", spec.name.c_str(), r["label"].get<std::string>().c_str(),
+                     r["status"].get<std::string>().c_str(), r.value("message", "").c_str());
   study["reused"] = reused;
   study["sum_run_wall_seconds"] = run_seconds;
   if (opt.dry_run) {

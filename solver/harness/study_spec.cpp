@@ -167,6 +167,44 @@ void resolve_scales(StudySpec& s) {
   }
 }
 
+// A study's name names its folder runs/studies/<name>, its Slurm jobs and its tables: the case
+// name's rule (input/case_validation.cpp), so that nothing lands outside runs/studies.
+void check_study_name(const std::string& name, const std::string& file) {
+  bool plain = !name.empty() && name != "." && name != ".." && name.size() <= 100;
+  for (unsigned char ch : name) plain = plain && ch >= 0x20 && ch != 0x7f && ch != '/' && ch != '\\';
+  if (!plain)
+    fail(file, "name",
+         "must be a plain name (1-100 characters, no '/', '\\', control characters, not \".\" or \"..\"): it "
+         "names the study folder runs/studies/<name>");
+}
+
+// A label is one line of text (it reaches the progress lines, study.csv and the Slurm job
+// scripts' comments): no control characters (a newline would start a line of the script).
+void check_label(const std::string& label, const std::string& file, const std::string& key) {
+  for (unsigned char ch : label)
+    if (ch < 0x20 || ch == 0x7f)
+      fail(file, key,
+           fmt::format("the label '{}' holds a control character (a newline, a tab ...); allowed: one line of text",
+                       one_line(label)));
+}
+
+// Every key is set once: by one axis, one axis's [axis.with] or [fixed]; a key set twice would
+// label rows with values that never ran (the last --set wins).
+void check_keys_set_once(const StudySpec& s) {
+  std::map<std::string, std::string> by;  // key -> where it is set
+  const auto claim = [&](const std::string& key, const std::string& where) {
+    const auto [at, fresh] = by.emplace(key, where);
+    if (!fresh)
+      fail(s.file, where, fmt::format("sets '{}', which {} sets already: a key is set once", key, at->second));
+  };
+  for (std::size_t i = 0; i < s.axes.size(); ++i) {
+    const std::string where = fmt::format("axis[{}].", i);
+    claim(s.axes[i].key, where + "parameter");
+    for (const auto& w : s.axes[i].with) claim(w.first, where + "with." + w.first);
+  }
+  for (const auto& f : s.fixed) claim(f.first, "fixed." + f.first);
+}
+
 void read_slurm(const toml::table& t, const std::string& file, SlurmSpec& out) {
   reject_unknown(t, {"partition", "time", "mem", "cpus_per_task"}, file, "slurm.");
   for (auto [key, field] : {std::pair{"partition", &out.partition}, {"time", &out.time}, {"mem", &out.mem}}) {
@@ -229,15 +267,18 @@ toml::table parse_study_file(const std::string& path) {
   }
 }
 
-// One [[axis]] table (where: "axis[i]."); `existing`: the axes before it (a key swept twice is refused).
-Axis read_axis(const toml::node& node, const std::string& path, const std::string& where,
-               const std::vector<Axis>& existing) {
+// One [[axis]] table (where: "axis[i].").
+Axis read_axis(const toml::node& node, const std::string& path, const std::string& where) {
   const toml::table* t = node.as_table();
   if (!t) fail(path, "axis", "expected [[axis]] tables");
   reject_unknown(*t, {"parameter", "values", "scale", "labels", "with"}, path, where);
   Axis a;
   a.parameter = (*t)["parameter"].value_or(std::string());
-  if (a.parameter.empty()) fail(path, where + "parameter", "missing");
+  if (!std::regex_match(a.parameter, std::regex("[A-Za-z_][A-Za-z0-9_.\\[\\]]{0,99}")))
+    fail(path, where + "parameter",
+         a.parameter.empty()
+             ? "missing"
+             : "expected a case-file key (letters, digits, _ . [ ]), found '" + one_line(a.parameter) + "'");
   a.key = parameter_key(a.parameter);
   const toml::array* vals = (*t)["values"].as_array();
   const toml::array* scale = (*t)["scale"].as_array();
@@ -267,8 +308,6 @@ Axis read_axis(const toml::node& node, const std::string& path, const std::strin
   if (a.is_dx())
     for (double d : a.numbers)
       if (!(d > 0)) fail(path, where + "values", "dx values must be positive numbers");
-  for (const auto& b : existing)
-    if (b.key == a.key) fail(path, where + "parameter", "'" + a.key + "' is swept twice");
   return a;
 }
 
@@ -352,7 +391,7 @@ StudySpec load_study(const std::string& path, std::string (*resolve_case)(const 
   s.metrics = string_list(root, "metrics", path, "");
   if (const toml::array* axes = root["axis"].as_array()) {
     for (std::size_t i = 0; i < axes->size(); ++i)
-      s.axes.push_back(read_axis((*axes)[i], path, fmt::format("axis[{}].", i), s.axes));
+      s.axes.push_back(read_axis((*axes)[i], path, fmt::format("axis[{}].", i)));
   } else if (root.get("axis")) {
     fail(path, "axis", "expected [[axis]] tables");
   }
@@ -364,11 +403,14 @@ StudySpec load_study(const std::string& path, std::string (*resolve_case)(const 
          fmt::format("the axes give {:g} runs; at most {:g} are allowed in one study", runs, limits::kMaxStudyRuns));
   if (const toml::table* f = root["fixed"].as_table()) flatten(*f, "", path, s.fixed);
   if (s.case_exists) resolve_scales(s);
-  for (auto& a : s.axes)
+  check_study_name(s.name, path);
+  for (std::size_t i = 0; i < s.axes.size(); ++i) {
+    Axis& a = s.axes[i];
+    const std::string key = fmt::format("axis[{}].{}", i, a.labels.empty() ? "values" : "labels");
     if (a.labels.empty()) a.labels = a.shown;
-  for (const auto& [k, v] : s.fixed)
-    for (const auto& a : s.axes)
-      if (a.key == k) fail(path, "fixed." + k, "is also swept by an axis");
+    for (const auto& l : a.labels) check_label(l, path, key);
+  }
+  check_keys_set_once(s);
 
   read_error_and_convergence(root, path, s);
   if (const toml::table* c = root["critical_cfl"].as_table()) read_critical_cfl(c, path, s.critical);  // else defaults

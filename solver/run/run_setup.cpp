@@ -72,7 +72,8 @@ int threads_for(const RunOptions& opt) {
 }  // namespace
 
 Run::Run(const Case& c, const RunOptions& opt)
-    : c_(c), opt_(opt), dir_(opt.out_dir), lock_(prepare_output_folder(c, opt.out_dir)),
+    : c_(c), opt_(opt), dir_(opt.out_dir),
+      lock_(prepare_output_folder(c, opt.out_dir, {true, opt.force, opt.resume, opt.held_lock_fd})),
       threads_(threads_for(opt)), eos_{c.rho0, c.effective_c0(), c.gamma}, sp_(scheme_params(c, eos_)),
       scene_(build_scene(c, eos_)), ps_(scene_.particles), n_fluid0_(ps_.count(Kind::fluid)),
       n_wall_(ps_.size() - n_fluid0_), mass0_(globals(ps_, c.rho0, c.gravity).mass), skin_(c.neighbour_skin * sp_.h),

@@ -14,6 +14,8 @@ struct RunOptions {
   bool strict = false;          // failed checks give exit code 3
   double checkpoint_every = 0;  // simulated seconds between restart files (0: none)
   bool resume = false;          // continue from out_dir/restart.bin
+  bool force = false;           // a fresh run into a folder of another run: its files moved aside (run/output_lock)
+  int held_lock_fd = -1;        // the folder's lock, handed down by the study that started the run
 };
 
 // Runs the case, writes the run folder, returns an ExitCode.

@@ -17,7 +17,7 @@ if not os.path.exists(os.path.join(fv, "summary.json")):
     print("SKIP: no FV run folder (fv.weir_pipeline skipped?)")
     sys.exit(77)
 sph = os.path.join(out, "sph")
-subprocess.run([nappe, "run", "weir", "--dx", "0.04", "--t-end", "0.05", "--quiet", "--out", sph], check=True,
+subprocess.run([nappe, "run", "weir", "--dx", "0.04", "--t-end", "0.05", "--quiet", "--force", "--out", sph], check=True,
                stdout=subprocess.DEVNULL, env=dict(os.environ, OMP_WAIT_POLICY="passive"))
 res = compare.compare(sph, fv, os.path.join(out, "figures"), times=[0.02, 0.05])
 files = res["free_surface"] + [res[k] for k in ("discharge", "head", "rating", "reservoir_pressure")]

@@ -22,11 +22,11 @@ set_tests_properties(fv.weir_pipeline PROPERTIES LABELS "fast;fv" TIMEOUT 300 SK
 # CPU-minutes per simulated second), and 2 cm cells to 10 s for the reservoir pressure (about
 # 7-8 CPU-minutes). Both skip without OpenFOAM.
 add_test(NAME fv.weir_paper
-         COMMAND $<TARGET_FILE:nappe> fv weir --dx 0.01 --t-end 1 --quiet --skip-missing
+         COMMAND $<TARGET_FILE:nappe> fv weir --dx 0.01 --t-end 1 --quiet --skip-missing --force
                  --out ${CMAKE_BINARY_DIR}/runs-ctest/fv_weir_paper)
 set_tests_properties(fv.weir_paper PROPERTIES LABELS "nightly;fv" TIMEOUT 5400 SKIP_RETURN_CODE 77)
 add_test(NAME fv.weir_10s
-         COMMAND $<TARGET_FILE:nappe> fv weir --dx 0.02 --t-end 10 --quiet --skip-missing
+         COMMAND $<TARGET_FILE:nappe> fv weir --dx 0.02 --t-end 10 --quiet --skip-missing --force
                  --out ${CMAKE_BINARY_DIR}/runs-ctest/fv_weir_10s)
 set_tests_properties(fv.weir_10s PROPERTIES LABELS "nightly;fv" TIMEOUT 5400 SKIP_RETURN_CODE 77)
 

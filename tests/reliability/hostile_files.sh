@@ -67,17 +67,19 @@ wait "$holder" 2>/dev/null || true
 expect_rc 0 timeout 60 "$nappe" run "$tank" --quiet --out "$out/locked"
 echo "locked output folder: refused; unlocked: runs"
 
-# A full disk: each kind of output behind /dev/full (writes fail with ENOSPC): probes.csv
-# (written in place), a snapshot, summary.json and restart.bin (each written to NAME.tmp,
-# then renamed).
+# /dev/full planted behind each name of an output: probes.csv (written in place), a snapshot,
+# summary.json and restart.bin (each written to NAME.tmp, then renamed). A fresh run owns its
+# folder (issue 28, class 9): a folder holding files it did not write is refused before
+# anything is written (exit 2); nothing was written through the link. (The full-disk path of
+# each writer, exit 6, is the tmpfs part below where mount works.)
 for name in probes.csv snapshot_0000.vtp.tmp summary.json.tmp restart.bin.tmp; do
   dir="$out/full_${name%%.*}"
   mkdir -p "$dir"
   ln -s /dev/full "$dir/$name"
-  refused 6 "${name%.tmp}: cannot write: No space left on device" "$nappe" run "$tank" --quiet --out "$dir" --checkpoint-every 0.005
-  ! grep -q "wrote $dir" "$out/last.log" || fail "'wrote' after a failed write of $name"
+  refused 2 "holds the files of another run \\($name\\)" "$nappe" run "$tank" --quiet --out "$dir" --checkpoint-every 0.005
+  [ "$(ls -A "$dir" | sort | tr '\n' ' ')" = ".nappe.lock $name " ] || { ls -A "$dir"; fail "the refused run wrote into $dir"; }
 done
-echo "full disk (/dev/full): each output refused with exit code 6"
+echo "/dev/full planted behind an output's name: refused as another run's file (exit 2), nothing written"
 
 # A real small file system where mount works (root): the estimated output does not fit in
 # its free space, and the run is refused before it writes anything.

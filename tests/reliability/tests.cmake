@@ -3,7 +3,7 @@
 # determinism across runs and thread counts, open boundaries, neighbour lists checked against
 # fresh builds.
 foreach(_nrel_test blow_up restart sigterm determinism hostile_files forged_restart fluid_loss open_boundaries lists
-                  adopt)
+                  adopt run_folders slurm_scripts)
   add_test(NAME reliability.${_nrel_test}
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/${_nrel_test}.sh $<TARGET_FILE:nappe>
                    ${CMAKE_BINARY_DIR}/runs-ctest/reliability/${_nrel_test})

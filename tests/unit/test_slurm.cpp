@@ -1,6 +1,6 @@
 // The pieces of `nappe study --executor slurm` that need no cluster (solver/harness/slurm_*,
-// run_lock, study_spec's [slurm]); the executor itself is tested on a real single-node
-// cluster by tests/slurm/slurm_study.sh.
+// run/output_lock (the one lock of a run folder), study_spec's [slurm]); the executor itself is tested on a real
+// single-node cluster by tests/slurm/slurm_study.sh.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,9 +8,9 @@
 
 #include <unistd.h>
 
-#include "harness/run_lock.hpp"
 #include "harness/slurm_scheduler.hpp"
 #include "harness/study_spec.hpp"
+#include "run/output_lock.hpp"
 
 namespace {
 
@@ -83,17 +83,55 @@ TEST(Slurm, StudyFileTable) {
   }
 }
 
-TEST(Slurm, RunLockExcludesASecondHolder) {
+// The one lock of a run folder (run/output_lock): DIR/.nappe.lock, exclusive between two open
+// files, released with the holder's descriptor.
+TEST(RunFolder, LockExcludesASecondHolder) {
   const std::string folder = (scratch("lock") / "run-0123").string();
   {
-    RunLock first(folder, false);
-    ASSERT_TRUE(first.locked());
-    RunLock second(folder, false);  // another open file description: flock refuses it
-    EXPECT_FALSE(second.locked());
+    nappe::OutputLock first = nappe::lock_run_folder(folder, false);
+    ASSERT_TRUE(first.held());
+    EXPECT_TRUE(nappe::run_folder_in_use(folder));
+    std::string who;
+    nappe::OutputLock second = nappe::lock_run_folder(folder, false, &who);  // another open file: refused
+    EXPECT_FALSE(second.held());
   }
-  RunLock again(folder, false);  // released with the first one's descriptor
-  EXPECT_TRUE(again.locked());
-  EXPECT_EQ(again.path(), folder + ".lock");
+  EXPECT_FALSE(nappe::run_folder_in_use(folder));
+  nappe::OutputLock again = nappe::lock_run_folder(folder, false);  // released with the first one's descriptor
+  EXPECT_TRUE(again.held());
+  EXPECT_TRUE(fs::is_regular_file(fs::path(folder) / ".nappe.lock"));
+}
+
+// Class 3 of issue 28: a symlink or a hard link planted as the lock is refused, its target untouched.
+TEST(RunFolder, LockFollowsNoPlantedLink) {
+  const fs::path d = scratch("planted");
+  const fs::path target = d / "precious.txt";
+  std::ofstream(target) << "keep me\n";
+  for (const char* kind : {"symlink", "hardlink"}) {
+    const fs::path run = d / kind;
+    fs::create_directories(run);
+    if (std::string(kind) == "symlink") fs::create_symlink(target, run / ".nappe.lock");
+    else fs::create_hard_link(target, run / ".nappe.lock");
+    EXPECT_THROW(nappe::lock_run_folder(run.string(), false), std::runtime_error) << kind;
+    std::ifstream in(target);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text, "keep me\n") << kind;
+  }
+}
+
+// --force and a study's rerun move the earlier files into .previous (one earlier run kept).
+TEST(RunFolder, MoveAsideKeepsOneEarlierRun) {
+  const fs::path d = scratch("aside");
+  std::ofstream(d / "summary.json") << "first\n";
+  std::ofstream(d / "run.log") << "log\n";
+  EXPECT_EQ(nappe::move_aside(d.string(), {"run.log"}), std::vector<std::string>{"summary.json"});
+  EXPECT_TRUE(fs::exists(d / ".previous" / "summary.json"));
+  EXPECT_TRUE(fs::exists(d / "run.log"));
+  std::ofstream(d / "probes.csv") << "second\n";
+  EXPECT_EQ(nappe::move_aside(d.string(), {}), (std::vector<std::string>{"probes.csv", "run.log"}));
+  EXPECT_FALSE(fs::exists(d / ".previous" / "summary.json"));  // the run before the earlier one
+  EXPECT_TRUE(fs::exists(d / ".previous" / "probes.csv"));
+  EXPECT_TRUE(nappe::move_aside(d.string(), {}).empty());  // nothing to move: .previous stays
+  EXPECT_TRUE(fs::exists(d / ".previous" / "probes.csv"));
 }
 
 }  // namespace

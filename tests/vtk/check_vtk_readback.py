@@ -57,7 +57,7 @@ def main():
         (out / f).unlink(missing_ok=True)
     for f in out.glob("snapshot_*.vtp"):
         f.unlink()
-    cmd = [a.nappe, "run", "elliptical_drop", "--t-end", str(T_END), "--out", str(out), "--quiet"]
+    cmd = [a.nappe, "run", "elliptical_drop", "--t-end", str(T_END), "--out", str(out), "--quiet", "--force"]
     res = subprocess.run(cmd, capture_output=True, text=True)
     print(res.stdout)
     if not check(res.returncode == 0, f"{' '.join(cmd)} exited {res.returncode}: {res.stderr}"):
