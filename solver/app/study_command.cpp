@@ -49,7 +49,8 @@ const bool registered = register_command([](CLI::App& app) {
                   "a folder of other run folders (e.g. build/runs-ctest): one with the same "
                   "inputs hash is used instead of a new run (repeatable)")
       ->allow_extra_args(false);
-  sub->add_flag("--force", args->opt.force, "rerun even the runs whose inputs are unchanged");
+  sub->add_flag("--force", args->opt.force,
+                "rerun even the runs whose inputs are unchanged (each run's earlier files go to its .previous/)");
   sub->add_flag("--dry-run", args->opt.dry_run, "list the runs and which would be reused; run nothing");
   sub->add_flag("--skip-missing", args->skip_missing, "exit 77 (skip) when the study's case does not exist yet");
   sub->add_flag("--quiet", args->opt.quiet, "no progress lines");

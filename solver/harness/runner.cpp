@@ -306,6 +306,7 @@ class ProgressLines {
   void plan(const std::vector<std::pair<double, std::size_t>>& todo) {
     for (const auto& [cost, i] : todo) cost_[i] = cost;
     to_run_ = todo.size();
+    start_ = Clock::now();
     for (const auto& t : todo) cost_left_ += t.first;
     if (quiet_ || todo.empty()) return;
     std::printf("%zu of %zu runs to run, estimated %.0f CPU-s in all\n", to_run_, reqs_.size(),
@@ -331,10 +332,13 @@ class ProgressLines {
                 what.c_str(), fs::path(r.folder).filename().c_str());
     if (!r.message.empty() && (r.run_status != RunStatus::completed || r.timed_out || r.stalled))
       std::printf("        %s\n", r.message.c_str());
-    if (ran) {
+    if (ran) {  // the pace so far (CPU-s per wall second, all runs at once together) gives the wall time
       const double rate = cost_measured_ > 0 ? cpu_ / cost_measured_ : kCpuSecondsPerCostUnit;
-      std::printf("        study: %zu of %zu runs done, %.0f CPU-s so far, about %.0f CPU-s to go\n", ran_, to_run_,
-                  cpu_, std::max(0.0, cost_left_) * rate);
+      const double cpu_left = std::max(0.0, cost_left_) * rate;
+      const double wall = std::chrono::duration<double>(Clock::now() - start_).count();
+      std::printf(
+          "        study: %zu of %zu runs done, %.0f CPU-s so far, about %.0f CPU-s to go (~%.0f s at this pace)\n",
+          ran_, to_run_, cpu_, cpu_left, cpu_ > 0 ? cpu_left * wall / cpu_ : 0.0);
     }
     std::fflush(stdout);
   }
@@ -346,6 +350,7 @@ class ProgressLines {
   std::vector<double> cost_;  // estimated cost of each run to run (0: settled without a run)
   std::size_t done_ = 0, ran_ = 0, to_run_ = 0;
   double cost_left_ = 0, cost_measured_ = 0, cpu_ = 0;
+  Clock::time_point start_ = Clock::now();
 };
 
 // One request resolved: its resolved inputs (`text`), hash and folder, and settled when it
