@@ -131,7 +131,7 @@ void read_back(RunResult& r) {
   r.run_status = r.summary.is_object() ? run_status_named(r.summary.value("status", "")) : std::nullopt;
   if (!problem.empty()) {
     r.status = "error";
-    r.message = fmt::format("{}/summary.json is not a summary of nappe run: {}", r.folder, problem);
+    r.message = fmt::format("{}/summary.json is not a run's summary: {}", r.folder, problem);
   } else if (r.run_status) {
     r.status = name_of(*r.run_status);
     r.stop_cause = stop_cause_named(r.summary.value("stop_cause", "none")).value_or(StopCause::none);

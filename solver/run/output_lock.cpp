@@ -187,8 +187,8 @@ void claim_folder(const std::string& out_dir, const OutputFolderOptions& o,
 // The lock handed down by the study that started this run: the descriptor must be the lock
 // file of this folder, locked (flock on the same open file is granted again).
 OutputLock adopt_held_lock(int fd, const std::string& lock_path) {
-  struct stat held {
-  }, here{};
+  struct stat held {};
+  struct stat here {};
   const int own = open_lock_file(lock_path, false);
   const bool same = own >= 0 && ::fstat(fd, &held) == 0 && ::fstat(own, &here) == 0 && held.st_dev == here.st_dev &&
                     held.st_ino == here.st_ino && ::flock(fd, LOCK_EX | LOCK_NB) == 0;
