@@ -104,6 +104,12 @@ echo "--adopt: missing folder and plain file refused (exit 2), a symlinked run a
 echo "a file" >"$out/plain"
 expect_rc 6 "$nappe" study "$out/study.toml" --out "$out/plain/study"
 has "study folder '$out/plain/study' cannot be made"
+if [ "$(id -u)" -ne 0 ]; then  # root writes into a read-only folder: only tried as another user
+  mkdir -p "$out/readonly"
+  chmod 555 "$out/readonly"
+  expect_rc 6 "$nappe" study "$out/study.toml" --out "$out/readonly"
+  chmod 755 "$out/readonly"
+fi
 echo "an unwritable study --out: exit 6"
 
 # `nappe fv` into an SPH run's folder: refused like `nappe run` (needs OpenFOAM).
