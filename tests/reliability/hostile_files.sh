@@ -2,8 +2,10 @@
 # What a careless or hostile user can hand nappe besides a bad case file (issue 14): inputs
 # that are not regular files (a FIFO, a symlink loop), option values that mean nothing (nan,
 # inf, a --set value with a second line), an --out that holds the user's own case file, an
-# output folder locked by another run, and outputs that cannot be written (a full disk,
-# simulated by /dev/full behind the file names nappe writes; a small tmpfs where mount works).
+# output folder locked by another run, /dev/full planted behind the file names nappe writes
+# (refused: the folder holds files of no run of its own), and a disk that is full (a small
+# tmpfs where mount works: refused before the run when the estimate does not fit, exit 6 when
+# it fills during the run).
 # Every one must end at once in exit code 2 (6 for an unwritable output) with one
 # `nappe: error:` line, never in a hang (each command runs under `timeout 20`), a crash, an
 # "internal error", exit 0 over a truncated file, or a user's file replaced.
@@ -88,9 +90,27 @@ if mount -t tmpfs -o size=64k tmpfs "$out/tmpfs" 2>/dev/null; then
   trap 'umount "$out/tmpfs" 2>/dev/null || true' EXIT
   refused 2 "the run would write about .* GB .*GB free there" "$nappe" run "$tank" --quiet --t-end 0.5 --set time.snapshot_interval=0.01 --out "$out/tmpfs/run"
   [ -z "$(ls "$out/tmpfs/run")" ] || fail "the refused run wrote into the tmpfs"
+  # The run below, refused here too: its own estimate of what it writes, from the message.
+  refused 2 "the run would write about" "$nappe" run "$tank" --quiet --out "$out/tmpfs/probe" --checkpoint-every 0.005
+  estimate=$(sed -n "s/.*would write about \([0-9.e+-]*\) GB.*/\1/p" "$out/last.log" | head -1)
+  umount "$out/tmpfs"
+  echo "tmpfs of 64 kB: refused before writing"
+  # A disk that fills during the run: free space one page above the run's estimate, less than
+  # the run writes with its checkpoints (restart.bin.tmp beside restart.bin): exit 6, no "wrote".
+  pages=$(/usr/bin/python3 -c "import math; print(math.ceil(float('$estimate') * 1e9 / 4096) + 1)")
+  mount -t tmpfs -o size=$((pages * 4))k tmpfs "$out/tmpfs"
+  rc=0
+  timeout 20 "$nappe" run "$tank" --quiet --out "$out/tmpfs/run" --checkpoint-every 0.005 >"$out/last.log" 2>&1 || rc=$?
   umount "$out/tmpfs"
   trap - EXIT
-  echo "tmpfs of 64 kB: refused before writing"
+  if [ "$rc" -eq 0 ]; then
+    echo "tmpfs of $((pages * 4)) kB: the run's outputs fit its estimate; the full-disk path not reached"
+  else
+    [ "$rc" -eq 6 ] || { cat "$out/last.log"; fail "a disk full during the run: exit $rc, expected 6"; }
+    grep -q "cannot write: No space left on device" "$out/last.log" || { cat "$out/last.log"; fail "no ENOSPC line"; }
+    ! grep -q "wrote " "$out/last.log" || fail "'wrote' after a failed write"
+    echo "tmpfs of $((pages * 4)) kB (one page above the run's estimate): full during the run, exit 6"
+  fi
 else
   echo "mount not permitted here: the tmpfs part skipped (the /dev/full part ran)"
 fi
