@@ -12,7 +12,7 @@
 //   [[axis]]
 //   parameter = "wall"                         # dx, cfl, wall, density, integrator, kernel,
 //   values = ["hybrid", "dummy"]               # h_over_dx, t_end, or any --set key
-//   labels = ["hybrid (paper)", "Adami"]       # optional, one per value
+//   labels = ["hybrid (paper)", "Adami"]       # optional, one per value, each one line of text
 //   # or: scale = [4, 2, 1]                    # factors on the case's own value (numbers)
 //   [axis.with]                                # optional: keys that move with the axis, one
 //   "boundary[0].q" = [0.02, 0.06]             # value per value of the axis
@@ -104,6 +104,9 @@ struct Variant {
   std::string group;                   // the label without the dx axis ("" if none)
 };
 
+// Every key is set once: by one axis, one axis's [axis.with] or [fixed] (a key set twice is
+// refused: the rows would be labelled with values that never ran). The name is a plain name
+// (the case name's rule: it names runs/studies/<name> and the Slurm jobs).
 // Reads and checks a study file (throws StudyError naming the file and key). `resolve_case`
 // turns a bundled case name into a path when `case` is not a file beside the study.
 StudySpec load_study(const std::string& path, std::string (*resolve_case)(const std::string&));
