@@ -77,6 +77,32 @@ wait $holder 2>/dev/null || true
 expect_rc 0 "$nappe" study "$out/study.toml" --out "$out/s"
 has "completed  reused"
 echo "a locked variant folder: 'locked', exit 1, not deleted, named under --quiet; reused once free"
+# Two local studies on one pool at once: the first holds the variant's lock while its run runs
+# (handed to its `nappe run` child); the second finds it locked, leaves it alone, exits 1; the
+# first completes it untouched. (The run takes ~2.5 CPU-s; the second study needs ~0.1 s.)
+cat >"$out/slow.toml" <<TOML
+name = "slow"
+case = "$case"
+[[axis]]
+parameter = "dx"
+values = [0.008]
+[fixed]
+time.t_end = 0.3
+TOML
+"$nappe" study "$out/slow.toml" --out "$out/c1" --pool "$out/cpool" --threads 1 >"$out/c1.log" 2>&1 &
+first=$!
+for _ in $(seq 500); do  # run.log appears once the study holds the lock and has started the run
+  ls "$out"/cpool/small_dam_break-*/run.log >/dev/null 2>&1 && break
+  sleep 0.02
+done
+expect_rc 1 "$nappe" study "$out/slow.toml" --out "$out/c2" --pool "$out/cpool"
+has "dx=0.008 .* locked"
+rc=0
+wait $first || rc=$?
+[ "$rc" -eq 0 ] || { cat "$out/c1.log"; fail "the first study: exit $rc"; }
+grep -Eq "dx=0.008 +completed" "$out/c1.log" || { cat "$out/c1.log"; fail "the first study's run did not complete"; }
+[ ! -e "$out"/cpool/small_dam_break-*/.previous ] || fail "the second study touched the running folder"
+echo "two studies on one pool at once: the second reports the running variant locked, the first completes it"
 # A variant run again (--force) in its folder: the earlier files go to .previous, not deleted.
 expect_rc 0 "$nappe" study "$out/study.toml" --out "$out/s" --force --quiet
 [ -f "$folder/.previous/summary.json" ] && [ -f "$folder/summary.json" ] || fail "the study's rerun deleted the earlier run"
