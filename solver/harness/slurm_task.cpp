@@ -7,6 +7,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -91,15 +92,19 @@ int run_study_task(const std::string& manifest, int index) {
   // checkpoint and exits 5; this process must outlive it to record that in harness_result.json.
   std::signal(SIGTERM, on_termination);
   std::signal(SIGINT, on_termination);
-  // The run folder's one lock (run/output_lock.hpp), as the local study and `nappe run` take it.
+  // The run folder's one lock (run/output_lock.hpp), as the local study and `nappe run` take it;
+  // a lock file that is refused (a planted link) is an error of the folder, named, exit 2.
   std::string who;
-  OutputLock lock = lock_run_folder(folder, false, &who);
-  if (!lock.held()) {
-    std::printf("nappe study-task: %s: another run is in this variant's folder (%s holds %s/.nappe.lock): waiting\n",
-                label.c_str(), who.c_str(), folder.c_str());
-    std::fflush(stdout);
-    lock = lock_run_folder(folder, true);
-  }
+  OutputLock lock;
+  try {
+    lock = lock_run_folder(folder, false, &who);
+    if (!lock.held()) {
+      std::printf("nappe study-task: %s: another run is in this variant's folder (%s holds %s/.nappe.lock): waiting\n",
+                  label.c_str(), who.c_str(), folder.c_str());
+      std::fflush(stdout);
+      lock = lock_run_folder(folder, true);
+    }
+  } catch (const std::runtime_error& e) { throw StudyError(fmt::format("{}: run folder: {}", label, e.what())); }
   if (folder_done(folder, hash)) {
     std::printf("nappe study-task: %s: done meanwhile by another submission: not run again (%s)\n", label.c_str(),
                 folder.c_str());
