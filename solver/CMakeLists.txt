@@ -12,4 +12,4 @@ target_link_libraries(nappe_core PUBLIC OpenMP::OpenMP_CXX GSL::gsl Eigen3::Eige
 file(GLOB NAPPE_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
 add_executable(nappe ${NAPPE_APP_SOURCES})
 target_link_libraries(nappe PRIVATE nappe_core CLI11::CLI11)
-target_compile_definitions(nappe PRIVATE NAPPE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(nappe PRIVATE NAPPE_SOURCE_DIR="${CMAKE_SOURCE_DIR}" NAPPE_PYTHON="${NAPPE_PYTHON}")

@@ -3,7 +3,7 @@ case's own folder (reference data sits there), and the report to add figures to.
 import math
 import os
 
-from .data import read_toml
+from .data import Unreadable, read_toml
 from .document import NotRun
 
 SCHEME_KEYS = ("wall", "density", "integrator")
@@ -28,6 +28,8 @@ class CaseContext:
         self.reference_dirs = [d for d in [self.case_dir, *reference_dirs] if d]
         self.case_file = self._read_case_file()
         self.primary = self._pick_primary()
+        if self.case_dir is None and self.primary is not None:
+            self.case_file = self._run_case_file(self.primary)
 
     # ---- adding to the section ---------------------------------------------------------------
     def figure(self, name, caption, size=(6.6, 3.4)):
@@ -42,6 +44,9 @@ class CaseContext:
     def not_run(self, what, why):
         self.report.not_run(self.section, f"{self.name}: {what}", why)
 
+    def guarded(self, what, fn, *args):
+        return self.report.guarded(self.section, f"{self.name}: {what}", fn, *args)
+
     # ---- finding inputs ------------------------------------------------------------------------
     def _find_case_dir(self):
         for top in ("verification", "validation"):
@@ -51,7 +56,20 @@ class CaseContext:
         return None
 
     def _read_case_file(self):
-        return (read_toml(os.path.join(self.case_dir, "case.toml")) if self.case_dir else None) or {}
+        try:
+            return (read_toml(os.path.join(self.case_dir, "case.toml")) if self.case_dir else None) or {}
+        except Unreadable:
+            return {}
+
+    @staticmethod
+    def _run_case_file(run):
+        """A case that is not in the source tree (a user's own): the resolved case.toml of its
+        representative run stands for its case file ({} when unreadable: its checks are then
+        read from summary.json alone)."""
+        try:
+            return run.case
+        except Unreadable:
+            return {}
 
     def reference(self, filename):
         """A reference data file: the case folder first, then the other reference folders."""

@@ -6,79 +6,34 @@ nappe_profile.csv, ...). A study folder (``nappe study``) holds study.json, stud
 convergence.json or critical_cfl.json; its rows point at run folders in the run pool.
 Nothing here imports or runs the solver: files only.
 """
-import csv
-import json
 import math
 import os
-import tomllib
-import xml.etree.ElementTree as ET
 
-import numpy as np
+from .reader import (CASE, CONVERGENCE, CRITICAL, STUDY, SUMMARY, SUMMARY_IDENTITY, Checked, Unreadable, read_csv,
+                     read_json, read_pvd, read_toml, read_vtp, shown)
+
+__all__ = ["Run", "Study", "discover", "read_csv", "read_json", "read_toml", "read_vtp", "shown", "Unreadable"]
+
+# A study is placed by these keys of its study.json: one of them wrong and it is skipped.
+STUDY_IDENTITY = ("study", "case", "mode", "runs")
 
 
-def read_json(path):
+def _identity_problems(data, keys):
+    """What is wrong with `keys` of a Checked object (and inside those that are objects)."""
+    out = [data.bad[k] for k in keys if k in data.bad]
+    return out + [p for k in keys if isinstance(dict.get(data, k), Checked) for p in dict.get(data, k).problems()]
+
+
+def _read_whole(path, schema, keys):
+    """(data, problem): the file checked, or {} and why it cannot be used (missing included)."""
     try:
-        with open(path) as f:
-            return json.load(f)
-    except (OSError, ValueError):
-        return None
-
-
-def read_toml(path):
-    """A TOML file as a dict; None when it is missing or unreadable."""
-    try:
-        with open(path, "rb") as f:
-            return tomllib.load(f)
-    except (OSError, TypeError, tomllib.TOMLDecodeError):
-        return None
-
-
-def read_csv(path):
-    """A CSV with a header row (lines starting with # skipped) as {column: np.array}.
-    Non-numeric columns stay lists of strings. None when the file is missing or empty."""
-    try:
-        with open(path, newline="") as f:
-            rows = [r for r in csv.reader(line for line in f if not line.startswith("#"))]
-    except OSError:
-        return None
-    if len(rows) < 2:
-        return None
-    head, body = rows[0], [r for r in rows[1:] if len(r) == len(rows[0])]
-    out = {}
-    for k, name in enumerate(head):
-        col = [r[k] for r in body]
-        try:
-            out[name] = np.array([float(v) if v not in ("", "nan") else math.nan for v in col])
-        except ValueError:
-            out[name] = col
-    return out
-
-
-def read_vtp(path):
-    """An ASCII .vtp of nappe's VTK writer as {"time", "points" (n x 2), <array>: np.array}."""
-    root = ET.parse(path).getroot()
-    out = {"time": math.nan}
-    for da in root.iter("DataArray"):
-        name = da.get("Name")
-        text = (da.text or "").split()
-        if name == "TimeValue":
-            out["time"] = float(text[0]) if text else math.nan
-    piece = root.find(".//Piece")
-    pts = piece.find("Points/DataArray")
-    xyz = np.array(pts.text.split(), dtype=float).reshape(-1, 3)
-    out["points"] = xyz[:, :2]
-    for da in piece.find("PointData"):
-        ncomp = int(da.get("NumberOfComponents", "1"))
-        vals = np.array(da.text.split(), dtype=float)
-        out[da.get("Name")] = vals.reshape(-1, ncomp) if ncomp > 1 else vals
-    return out
-
-
-def shown(path):
-    """A folder as the report prints it: its last two components (the study or run-pool folder and
-    the run), never the machine's absolute path."""
-    parts = [q for q in os.path.normpath(str(path)).split(os.sep) if q]
-    return os.path.join(*parts[-2:]) if parts else ""
+        data = read_json(path, schema)
+    except Unreadable as e:
+        return {}, str(e)
+    if data is None:
+        return {}, f"no {os.path.basename(path)}"
+    bad = _identity_problems(data, keys)
+    return (data, None) if not bad else ({}, bad[0])
 
 
 class Run:
@@ -86,8 +41,12 @@ class Run:
 
     def __init__(self, folder):
         self.folder = os.path.abspath(folder)
-        self.summary = read_json(os.path.join(folder, "summary.json")) or {}
-        self.inputs = read_json(os.path.join(folder, "study_inputs.json"))
+        # problem: why this folder cannot be reported (its summary.json missing or unreadable)
+        self.summary, self.problem = _read_whole(os.path.join(folder, "summary.json"), SUMMARY, SUMMARY_IDENTITY)
+        try:
+            self.inputs = read_json(os.path.join(folder, "study_inputs.json"))
+        except Unreadable:
+            self.inputs = {}  # there: the run was made by a study
         self._case = None
         self._probes = None
         self.top_level = True  # discover(): False for a run folder nested below a case test's
@@ -128,7 +87,7 @@ class Run:
     def case(self):
         """The resolved case.toml as a dict ({} when unreadable)."""
         if self._case is None:
-            self._case = read_toml(os.path.join(self.folder, "case.toml")) or {}
+            self._case = read_toml(os.path.join(self.folder, "case.toml"), CASE) or {}
         return self._case
 
     @property
@@ -147,10 +106,10 @@ class Run:
         if not pvd:
             return []
         out = []
-        for ds in ET.parse(pvd).getroot().iter("DataSet"):
-            path = os.path.join(self.folder, ds.get("file"))
+        for t, name in read_pvd(pvd):
+            path = os.path.join(self.folder, name)
             if os.path.exists(path):
-                out.append((float(ds.get("timestep")), path))
+                out.append((t, path))
         return sorted(out)
 
     def snapshot_near(self, t):
@@ -180,10 +139,26 @@ class Study:
 
     def __init__(self, folder):
         self.folder = os.path.abspath(folder)
-        self.data = read_json(os.path.join(folder, "study.json")) or {}
-        self.convergence = read_json(os.path.join(folder, "convergence.json"))
-        self.critical = read_json(os.path.join(folder, "critical_cfl.json"))
+        self.data, self.problem = _read_whole(os.path.join(folder, "study.json"), STUDY, STUDY_IDENTITY)
+        self._files = {}
         self._runs = {}
+        self.rejected = {}  # run folder -> why it is left out (set by the caller: another version, ...)
+        self.missing = {}   # label -> why its run is not there
+
+    def _optional(self, name, schema):
+        """A file of the study that may be absent (None); unreadable, reading it raises."""
+        if name not in self._files:
+            try:
+                self._files[name] = (read_json(os.path.join(self.folder, name), schema), None)
+            except Unreadable as e:
+                self._files[name] = (None, str(e))
+        data, problem = self._files[name]
+        if problem:
+            raise Unreadable(problem)
+        return data
+
+    convergence = property(lambda self: self._optional("convergence.json", CONVERGENCE))
+    critical = property(lambda self: self._optional("critical_cfl.json", CRITICAL))
 
     name = property(lambda self: self.data.get("study", os.path.basename(self.folder)))
     case_name = property(lambda self: self.data.get("case", "?"))
@@ -196,39 +171,49 @@ class Study:
 
     def run_of(self, row):
         """The Run of a row (folder relative to the study folder), or None."""
-        folder = row.get("folder") or ""
-        path = folder if os.path.isabs(folder) else os.path.join(self.folder, folder)
+        try:
+            label, folder = str(row.get("label", "?")), row.get("folder") or ""
+        except Unreadable as e:
+            self.missing[f"row {self.rows.index(row)}"] = str(e)
+            return None
+        path = os.path.normpath(folder if os.path.isabs(folder) else os.path.join(self.folder, folder))
         if path not in self._runs:
-            self._runs[path] = Run(path) if os.path.exists(os.path.join(path, "summary.json")) else None
+            run = Run(path)
+            why = self.rejected.get(path) or run.problem
+            if why:
+                self.missing[label] = why
+            self._runs[path] = None if why else run
         return self._runs[path]
 
     def runs(self):
         return [r for r in (self.run_of(row) for row in self.rows) if r is not None]
 
 
+def find_folders(top, depth, marker):
+    """The folders holding `marker` at or below `top`, `depth` levels deep (not below one that
+    holds it, nor in a study's run pool: folders named runs or pool)."""
+    if not top or not os.path.isdir(top):
+        return []
+    if os.path.exists(os.path.join(top, marker)):
+        return [top]
+    if depth == 0:
+        return []
+    found = []
+    for name in sorted(os.listdir(top)):
+        p = os.path.join(top, name)
+        if os.path.isdir(p) and name not in ("runs", "pool"):
+            found += find_folders(p, depth - 1, marker)
+    return found
+
+
 def discover(study_dirs, run_dirs):
     """Studies under study_dirs (any folder holding study.json, two levels deep) and loose run
     folders under run_dirs (any folder holding summary.json, three levels deep)."""
     studies, runs = [], []
-
-    def walk(top, depth, marker):
-        found = []
-        if not top or not os.path.isdir(top):
-            return found
-        if os.path.exists(os.path.join(top, marker)):
-            return [top]
-        if depth == 0:
-            return found
-        for name in sorted(os.listdir(top)):
-            p = os.path.join(top, name)
-            if os.path.isdir(p) and name not in ("runs", "pool"):
-                found += walk(p, depth - 1, marker)
-        return found
-
     for d in study_dirs:
-        studies += [Study(p) for p in walk(d, 2, "study.json")]
+        studies += [Study(p) for p in find_folders(d, 2, "study.json")]
     for d in run_dirs:
-        for p in walk(d, 3, "summary.json"):
+        for p in find_folders(d, 3, "summary.json"):
             r = Run(p)
             # A case test's own folder sits right under the runs folder (build/runs-ctest/weir_coarse);
             # deeper ones are the reliability tests' scratch runs (runs-ctest/reliability/lists/...).

@@ -24,6 +24,10 @@ from reportlab.pdfbase.ttfonts import TTFont  # noqa: E402
 from reportlab.platypus import (Image, KeepTogether, PageBreak, Paragraph, SimpleDocTemplate,  # noqa: E402
                                 Spacer, Table, TableStyle)
 
+from matplotlib.text import Text  # noqa: E402
+
+from .reader import Unreadable  # noqa: E402
+
 # The report's figure style (every module that draws for it imports this one).
 FIGURE_STYLE = {"font.size": 8, "axes.titlesize": 8, "legend.fontsize": 7, "figure.dpi": 150}
 plt.rcParams.update(FIGURE_STYLE)
@@ -46,6 +50,15 @@ STYLE = {
     "notrun": ParagraphStyle("n", parent=_styles["BodyText"], fontName="DejaVu", fontSize=9,
                              textColor=colors.HexColor("#a04000")),
 }
+
+
+def plain_labels(fig):
+    """Every text of the figure with a `$` drawn as it is, not as mathtext: the report writes no
+    `$`, so one comes from a run file (a probe's name, a study's label) and an unpaired one would
+    stop the figure (issue 28, class 10). The axes' own log-scale labels (\\mathdefault) stay."""
+    for t in fig.findobj(Text):
+        if "$" in t.get_text() and "\\mathdefault" not in t.get_text():
+            t.set_parse_math(False)
 
 
 def esc(s):
@@ -77,7 +90,7 @@ class Section:
 
     @property
     def status(self):
-        """ok: everything shown; partial: some figures not run or failed; not run: nothing shown."""
+        """ok: everything shown; partial: some figures not run, not readable or failed; not run: nothing shown."""
         shown = [f for f in self.figures if f["status"] == "ok"]
         if self.figures and not shown:
             return "not run"
@@ -107,6 +120,23 @@ class Report:
         s.items.append(("notrun", f"{what}: not run ({why})"))
         s.figures.append({"name": what, "status": "not run", "reason": why, "bytes": 0})
 
+    def not_readable(self, s, what, why):
+        """Records that `what` could not be shown because a file it reads is unreadable (reader.py)."""
+        s.items.append(("notrun", f"{what}: not readable ({why})"))
+        s.figures.append({"name": what, "status": "not readable", "reason": why, "bytes": 0})
+
+    def guarded(self, s, what, fn, *args):
+        """Runs one part of the report; an unreadable file becomes a 'not readable' entry, any other
+        exception a 'failed' one, never a crash."""
+        try:
+            return fn(*args)
+        except Unreadable as e:  # a file this part reads is not what it should be (reader.py)
+            self.not_readable(s, what, str(e))
+        except Exception as e:  # noqa: BLE001 - the report must always be written
+            traceback.print_exc()
+            s.figures.append({"name": what, "status": "failed", "reason": f"{type(e).__name__}: {e}", "bytes": 0})
+            self.text(s, f"<b>{esc(what)} failed</b>: {esc(type(e).__name__)}: {esc(e)}")
+
     def table(self, s, rows, widths=None, header=True):
         """rows: list of lists of str (the first row is the header)."""
         s.items.append(("table", rows, widths, header))
@@ -119,6 +149,7 @@ class Report:
         entry = {"name": name, "file": path, "caption": caption}
         try:
             yield fig
+            plain_labels(fig)
             fig.savefig(path, dpi=150, bbox_inches="tight")
             entry["bytes"] = os.path.getsize(path)
             entry["status"] = "ok"
@@ -126,6 +157,9 @@ class Report:
         except NotRun as e:
             entry.update(status="not run", reason=str(e), bytes=0)
             s.items.append(("notrun", f"{caption.split(':')[0]}: not run ({e})"))
+        except Unreadable as e:  # a file it reads is not what it should be: named, the rest goes on
+            entry.update(status="not readable", reason=str(e), bytes=0)
+            s.items.append(("notrun", f"{caption.split(':')[0]}: not readable ({e})"))
         except Exception as e:  # a figure never stops the report
             traceback.print_exc()
             entry.update(status="failed", reason=f"{type(e).__name__}: {e}", bytes=0)

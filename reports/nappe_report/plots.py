@@ -135,16 +135,18 @@ def pareto(points):
     return front
 
 
-def work_precision_figure(fig, study):
+def work_precision_figure(fig, study, error_of=None, what=None, reference=None):
     """|error| against wall seconds, one curve per variant group, points labelled by Δ; the
-    Pareto front over all points is ringed and joined."""
-    metric = study.error.get("metric")
+    Pareto front over all points is ringed and joined. The error is the study's error metric
+    (study.json's row error), or error_of(row) named `what` against `reference`."""
+    metric = what or study.error.get("metric")
     if not metric:
         raise NotRun("the study names no error metric")
+    error_of = error_of or (lambda row: row.get("error"))
     ax = fig.add_subplot(111)
     groups, pts, labels, failed = {}, [], [], []
     for row in study.rows:
-        e, cost = row.get("error"), (row.get("costs") or {}).get("wall_seconds")
+        e, cost = error_of(row), (row.get("costs") or {}).get("wall_seconds")
         outcome = row.get("outcome") or ("stable" if row.get("status") == "completed" else row.get("status"))
         if outcome not in (None, "stable", "pending") and cost:
             failed.append((cost, None if e is None else abs(e), outcome))  # marked, not dropped
@@ -170,8 +172,8 @@ def work_precision_figure(fig, study):
     ax.step(fc, fe, where="post", color="k", lw=0.8, ls="--", label="Pareto front")
     ax.scatter(fc, fe, s=60, facecolors="none", edgecolors="k", lw=0.9, zorder=5)
     ax.set_xlabel("wall time of the run (s)")
-    ax.set_ylabel(f"|{study.error.get('label') or metric}|")
-    ax.set_title(f"{study.name}: accuracy against cost (reference: {study.error.get('reference', '?')})")
+    ax.set_ylabel(f"|{(None if what else study.error.get('label')) or metric}|")
+    ax.set_title(f"{study.name}: accuracy against cost (reference: {reference or study.error.get('reference', '?')})")
     if len(groups) > 4:
         ax.legend(fontsize=5.5, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     else:

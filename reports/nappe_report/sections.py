@@ -236,6 +236,12 @@ def performance_targets(rep, sec, bench):
 
 
 def performance(rep, sec, contexts, studies, bench_files):
+    if bench_files is not None:  # None: the report of a user's runs, not of the solver (nappe report)
+        solver_benchmarks(rep, sec, bench_files)
+    run_throughput(rep, sec, contexts, studies)
+
+
+def solver_benchmarks(rep, sec, bench_files):
     bench = next((read_json(p) for p in bench_files if p and os.path.exists(p)), None)
     if bench and bench.get("verdicts"):
         performance_targets(rep, sec, bench)
@@ -257,6 +263,9 @@ def performance(rep, sec, contexts, studies, bench_files):
     else:
         rep.not_run(sec, "micro-benchmark table", "no bench/results.json (run nappe_bench with "
                     "--benchmark_out=bench/results.json --benchmark_out_format=json)")
+
+
+def run_throughput(rep, sec, contexts, studies):
     rows = [["case / study", "\u0394 (m)", "fluid + wall", "steps", "wall s", "CPU s", "threads",
              "updates / CPU s", "peak RSS"]]
     seen = set()
@@ -295,3 +304,12 @@ def inputs(rep, sec, studies, runs):
     if len(loose) > 1:
         rep.text(sec, "Run folders given directly (not through a study):")
         rep.table(sec, loose, widths=[6.5 * cm, 2.4 * cm, 1.5 * cm, 1.2 * cm, 1.1 * cm, 5.1 * cm])
+
+
+def skipped(rep, sec, entries):
+    """What `nappe report` was given and did not read, and why (gather.py)."""
+    if not entries:
+        rep.text(sec, "Nothing given was skipped.")
+        return
+    rep.text(sec, f"<b>Skipped</b> ({len(entries)}): given, or named by a study, and not read.")
+    rep.table(sec, [["path", "why"]] + [[e["path"], e["why"]] for e in entries], widths=[5 * cm, 11.8 * cm])

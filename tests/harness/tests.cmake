@@ -77,3 +77,21 @@ set_tests_properties(harness.version_commit PROPERTIES LABELS "fast;harness" TIM
 add_test(NAME report.summary_runs COMMAND ${NAPPE_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_summary_runs.py)
 set_tests_properties(report.summary_runs PROPERTIES LABELS "fast;report" TIMEOUT 60
                      ENVIRONMENT "PYTHONPATH=${CMAKE_SOURCE_DIR}/reports")
+
+# fast;report  report.user_*: `nappe report` on a scene no bundled case has (check_user_report.py
+#              writes a little tank of its own: a gauge and [[check]] tables): its run, a study of
+#              it over three dx, and the bad inputs (a folder with no runs, a truncated or list
+#              summary.json: exit 2; a run of another version, a study with half its runs
+#              missing: exit 0, each skipped one named; a string where a number goes, a ragged
+#              probes.csv, a broken .vtp: that part not readable, the rest drawn; a `$` in a
+#              label; no Python, a Python without matplotlib). Seconds each.
+foreach(_what run study bad)
+  add_test(NAME report.user_${_what}
+           COMMAND ${NAPPE_PYTHON} ${CMAKE_CURRENT_LIST_DIR}/check_user_report.py $<TARGET_FILE:nappe>
+                   ${CMAKE_BINARY_DIR}/report-user ${_what})
+  set_tests_properties(report.user_${_what} PROPERTIES LABELS "fast;report" TIMEOUT 120
+                       ENVIRONMENT "OMP_WAIT_POLICY=passive")
+endforeach()
+set_tests_properties(report.user_run PROPERTIES FIXTURES_SETUP user_report_run)
+set_tests_properties(report.user_study PROPERTIES FIXTURES_SETUP user_report_study)
+set_tests_properties(report.user_bad PROPERTIES FIXTURES_REQUIRED "user_report_run;user_report_study")

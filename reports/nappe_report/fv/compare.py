@@ -36,6 +36,7 @@ from matplotlib.collections import LineCollection  # noqa: E402
 
 
 from ..data import Run, read_csv, read_vtp  # noqa: E402
+from ..reader import first_line  # noqa: E402
 from ..document import FIGURE_STYLE  # noqa: E402
 from ..weir_data import paper_figures, rehbock_curve, snapshot_times, weir_probe  # noqa: E402
 
@@ -47,7 +48,7 @@ FV_STYLE = dict(color="tab:red", label="FV (interFoam)")
 
 
 # ---------------------------------------------------------------- reading the run folders
-# Through nappe_report.data (Run, read_csv, read_vtp), as the rest of the report.
+# Through nappe_report.data (Run, read_csv, read_vtp) and reader.py, as the rest of the report.
 
 def _csv(path):
     """Columns of a CSV file as arrays; {} when the file is missing or empty."""
@@ -241,8 +242,7 @@ def reservoir_pressure(sph, fv, path):
     eta = None
     rp = os.path.join(fv, "reservoir_pressure.csv")
     if os.path.exists(rp):
-        with open(rp) as f:
-            head_line = f.readline()
+        head_line = first_line(rp)
         r = _csv(rp)
         try:
             eta = float(head_line.split("eta =")[1].split()[0])
