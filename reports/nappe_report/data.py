@@ -15,7 +15,7 @@ from .reader import (CASE, CONVERGENCE, CRITICAL, STUDY, SUMMARY, SUMMARY_IDENTI
 __all__ = ["Run", "Study", "discover", "read_csv", "read_json", "read_toml", "read_vtp", "shown", "Unreadable"]
 
 # A study is placed by these keys of its study.json: one of them wrong and it is skipped.
-STUDY_IDENTITY = ("study", "case", "mode", "runs")
+STUDY_IDENTITY = ("study", "case", "mode", "runs", "axes")
 
 
 def _identity_problems(data, keys):

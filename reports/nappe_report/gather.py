@@ -5,7 +5,7 @@ unreadable (reader.py), a run of another nappe version, an FV run, a study's run
 there."""
 import os
 
-from .data import Run, Study, find_folders, shown
+from .data import Run, Study, Unreadable, find_folders, shown
 
 DEPTH = 3
 
@@ -57,7 +57,7 @@ def add_study(inp, study, version):
     for row in study.rows:  # a run of another version is left out of the study, and said
         try:
             folder = row.get("folder") or ""
-        except Exception:  # noqa: BLE001 - the row's own problem is said by study.run_of
+        except Unreadable:  # the row's own problem is said by study.run_of
             continue
         path = os.path.normpath(folder if os.path.isabs(folder) else os.path.join(study.folder, folder))
         run = Run(path)
@@ -73,9 +73,12 @@ def add_study(inp, study, version):
     for r in runs:
         inp._seen.add(r.folder)
     inp.studies.append(study)
+    try:
+        over = ", ".join(study.axis_parameters()) or "-"
+    except Unreadable as e:  # an axis without a readable parameter: said here, and by its parts
+        over = f"? ({e})"
     inp.read.append({"path": shown(study.folder), "kind": "study", "case": study.case_name,
-                     "what": f"{study.case_name}, {study.mode} over {', '.join(study.axis_parameters()) or '-'}, "
-                             f"{len(runs)} of {len(study.rows)} runs"})
+                     "what": f"{study.case_name}, {study.mode} over {over}, {len(runs)} of {len(study.rows)} runs"})
 
 
 def gather(paths, version=None):

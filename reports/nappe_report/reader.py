@@ -53,7 +53,7 @@ POINT = [NUM]
 CHECK = {"name": STR, "label": STR, "value": NUM_OR_NULL, "pass": BOOL, "gated": BOOL, "unit": STR}
 SUMMARY = {"case": STR, "version": STR, "commit": STR, "status": STR, "method": STR, "stop_cause": STR,
            "diagnosis": STR, "dx": NUM, "h": NUM, "t_end": NUM, "threads": NUM,
-           "particles": {"*": NUM}, "scheme": {"*": SCALAR}, "scheme_labels": {"*": STR},
+           "particles": {"*": NUM}, "scheme": {"cfl": NUM, "c0": NUM, "*": SCALAR}, "scheme_labels": {"*": STR},
            "scheme_families": {"*": [STR]}, "steps": NUM, "dt_min": NUM, "dt_max": NUM,
            "rhs_evaluations": NUM, "wall_seconds": NUM, "cpu_seconds": NUM, "pair_interactions": NUM,
            "particle_updates": NUM, "updates_per_cpu_second": NUM, "peak_rss_bytes": NUM,

@@ -9,7 +9,7 @@ import subprocess
 
 from . import checks, maps, plots
 from .document import cm, esc
-from .data import read_json, shown
+from .data import Unreadable, read_json, shown
 
 
 def fmt(v, spec=".4g"):
@@ -64,7 +64,10 @@ def gci_of(studies, metric):
     the quantity it measures (x, or x_axis, x_star, ...)."""
     base = metric[:-len("_error")] if metric.endswith("_error") else None
     for s in studies:
-        conv = ((s.convergence or {}).get("metrics", {}) or {})
+        try:
+            conv = ((s.convergence or {}).get("metrics", {}) or {})
+        except Unreadable:  # the study's own convergence section says so
+            continue
         names = [metric] + ([m for m in conv if m == base or m.startswith(f"{base}_")] if base else [])
         for name in names:
             for e in conv.get(name, []):
