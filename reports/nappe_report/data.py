@@ -142,7 +142,7 @@ class Study:
         self.data, self.problem = _read_whole(os.path.join(folder, "study.json"), STUDY, STUDY_IDENTITY)
         self._files = {}
         self._runs = {}
-        self.rejected = {}  # run folder -> why it is left out (set by the caller: another version, ...)
+        self.vet = None     # run -> why it is left out (another version, ...) or None; set by the caller
         self.missing = {}   # label -> why its run is not there
 
     def _optional(self, name, schema):
@@ -179,7 +179,7 @@ class Study:
         path = os.path.normpath(folder if os.path.isabs(folder) else os.path.join(self.folder, folder))
         if path not in self._runs:
             run = Run(path)
-            why = self.rejected.get(path) or run.problem
+            why = run.problem or (self.vet(run) if self.vet else None)
             if why:
                 self.missing[label] = why
             self._runs[path] = None if why else run

@@ -54,16 +54,7 @@ def add_study(inp, study, version):
     if study.problem:
         inp.skip(study.folder, study.problem)
         return
-    for row in study.rows:  # a run of another version is left out of the study, and said
-        try:
-            folder = row.get("folder") or ""
-        except Unreadable:  # the row's own problem is said by study.run_of
-            continue
-        path = os.path.normpath(folder if os.path.isabs(folder) else os.path.join(study.folder, folder))
-        run = Run(path)
-        why = None if run.problem else other_version(run, version)
-        if why:
-            study.rejected[path] = why
+    study.vet = lambda run: other_version(run, version)  # a run of another version is left out, and said
     runs = study.runs()
     for label, why in study.missing.items():
         inp.skip(os.path.join(study.folder, label), f"run of study {study.name}: {why}")

@@ -12,7 +12,7 @@ study: the same for the study folder: the convergence plot, the GCI table, the s
        an accuracy-against-cost chart (against the Richardson extrapolation) are there.
 bad:   a folder with no runs, a truncated summary.json, a summary.json that is a list: exit 2, no
        PDF, the message names the file; a study with half its runs missing, a run of another
-       version: exit 0 with the rest, each skipped one named with why; a string where a number
+       version (loose, and in a study): exit 0 with the rest, each skipped one named with why; a string where a number
        goes, a ragged probes.csv, a broken .vtp: that part "not readable" naming the file and
        the rest drawn; a `$` in a probe's name: drawn; no Python, a Python without matplotlib:
        one `nappe: error:` line, exit 2.
@@ -240,6 +240,15 @@ def test_bad(nappe, work):
             skipped = [e for e in m["inputs"]["skipped"] if "no summary.json" in e["why"]]
             check(len(skipped) == len(rows) // 2 + 1, f"half study: skipped {m['inputs']['skipped']}")
             nothing_failed(m, "half study")
+        # ... and one whose first run was made by another version: left out of it, and said.
+        old = os.path.join(bad, "old_study")
+        shutil.copytree(study, old)
+        set_summary("version", "0.0.1")(os.path.join(old, rows[0]["folder"]))
+        rc, text, m = report(nappe, os.path.join(bad, "old.pdf"), old)
+        if check(rc == 0 and m is not None, f"old study: exit {rc}: {text}"):
+            why = [e["why"] for e in m["inputs"]["skipped"]]
+            check(len(why) == 1 and "made by nappe 0.0.1" in why[0], f"old study: skipped {why}")
+            check(f"{len(rows) - 1} of {len(rows)} runs" in m["inputs"]["read"][0]["what"], f"old study: {m['inputs']}")
     # No Python, and a Python without matplotlib: one error line, exit 2.
     bare = os.path.join(bad, "python-bare")
     with open(bare, "w") as f:
