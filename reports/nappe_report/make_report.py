@@ -37,11 +37,6 @@ from .gather import gather
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-def guarded(rep, section, what, fn, *args):
-    """Runs one part of the report (Report.guarded): never a crash."""
-    return rep.guarded(section, what, fn, *args)
-
-
 def arguments(argv):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("paths", nargs="*", help="run folders, study folders or folders of them (`nappe report`): "
@@ -95,17 +90,17 @@ def case_sections(rep, a, names, all_runs, studies, user):
             ctx.text(mod.INTRO)
         if ctx.primary is None:
             ctx.text("<b>Not run</b>: no run folder or study of this case was found.")
-        guarded(rep, sec, f"{name}: setup", sections.case_generic, ctx)
-        guarded(rep, sec, f"{name}: case figures", mod.build, ctx)
+        rep.guarded(sec, f"{name}: setup", sections.case_generic, ctx)
+        rep.guarded(sec, f"{name}: case figures", mod.build, ctx)
         if user and ctx.primary is not None:
             ctx.section = rep.section(f"{k}.0 {name}: outcome, checks and cost of {shown(ctx.primary.folder)}", level=2)
-            run_parts.build(ctx, mod is not cases.module_for("generic"))
+            run_parts.build(ctx, cases.has_own_module(name))
         if not user or any(has(s, "convergence") for s in ctx.studies):
             ctx.section = rep.section(f"{k}.1 {name}: convergence over \u0394", level=2)
-            guarded(rep, ctx.section, f"{name}: convergence", sections.case_convergence, ctx)
+            rep.guarded(ctx.section, f"{name}: convergence", sections.case_convergence, ctx)
         if not user or any(has(s, "error") for s in ctx.studies):
             ctx.section = rep.section(f"{k}.2 {name}: accuracy against cost", level=2)
-            guarded(rep, ctx.section, f"{name}: accuracy against cost", sections.case_cost, ctx)
+            rep.guarded(ctx.section, f"{name}: accuracy against cost", sections.case_cost, ctx)
         if user and ctx.studies:
             ctx.section = rep.section(f"{k}.3 {name}: the studies' runs", level=2)
             study_parts.build(ctx)
@@ -133,15 +128,15 @@ def closing_sections(rep, a, contexts, studies, loose, user):
     of theirs is among the inputs, and performance without the solver's own benchmark."""
     if not user or any(s.mode == "critical_cfl" for s in studies):
         sec = rep.section("Stability: critical CFL")
-        guarded(rep, sec, "stability", sections.stability, rep, sec, studies)
+        rep.guarded(sec, "stability", sections.stability, rep, sec, studies)
     if not user or any(is_map(s) for s in studies):
         sec = rep.section("Stability maps: where methods fail")
-        guarded(rep, sec, "stability maps", sections.stability_maps, rep, sec, studies)
+        rep.guarded(sec, "stability maps", sections.stability_maps, rep, sec, studies)
     benches = None if user else (a.bench or [os.path.join(a.source, "bench", "results.json")])
     sec = rep.section("Performance")
-    guarded(rep, sec, "performance", sections.performance, rep, sec, contexts, studies, benches)
+    rep.guarded(sec, "performance", sections.performance, rep, sec, contexts, studies, benches)
     sec = rep.section("Inputs of this report")
-    guarded(rep, sec, "inputs", sections.inputs, rep, sec, studies, loose)
+    rep.guarded(sec, "inputs", sections.inputs, rep, sec, studies, loose)
     return sec
 
 
@@ -177,7 +172,7 @@ def main(argv=None):
     rep.section("Title page", level=0)
     checks_sec = rep.section("Summary of the checks")
     contexts = case_sections(rep, a, names, all_runs, studies, user)
-    guarded(rep, checks_sec, "summary of the checks", sections.checks_table, rep, checks_sec, contexts)
+    rep.guarded(checks_sec, "summary of the checks", sections.checks_table, rep, checks_sec, contexts)
     inputs_sec = closing_sections(rep, a, contexts, studies, loose, user)
     if user:
         sections.skipped(rep, inputs_sec, found.skipped)

@@ -50,6 +50,14 @@ ANY = Leaf("anything", lambda v: True)
 SCALAR = Leaf("a number, a string or true/false", lambda v: isinstance(v, (int, float, str)))
 POINT = [NUM]
 
+
+class Maybe:
+    """A schema or null."""
+
+    def __init__(self, schema):
+        self.schema = schema
+
+
 CHECK = {"name": STR, "label": STR, "value": NUM_OR_NULL, "pass": BOOL, "gated": BOOL, "unit": STR}
 SUMMARY = {"case": STR, "version": STR, "commit": STR, "status": STR, "method": STR, "stop_cause": STR,
            "diagnosis": STR, "dx": NUM, "h": NUM, "t_end": NUM, "threads": NUM,
@@ -69,12 +77,14 @@ STUDY_ROW = {"label": STR, "folder": STR, "status": STR, "group": STR, "outcome"
 STUDY = {"study": STR, "case": STR, "mode": STR, "runs": [STUDY_ROW],
          "axes": [{"parameter": STR, "values": [ANY], "labels": [STR], "*": ANY}],
          "error": {"metric": STR_OR_NULL, "label": STR_OR_NULL, "reference": ANY, "*": ANY}, "fixed": {"*": ANY},
-         "metrics": [STR], "convergence_metrics": [STR], "reused": NUM, "elapsed_seconds": NUM, "sum_run_wall_seconds": NUM}
+         "metrics": [STR], "convergence_metrics": [STR], "reused": NUM, "elapsed_seconds": NUM,
+         "sum_run_wall_seconds": NUM}
 GCI = {"h": [NUM], "type": STR, "p": NUM_OR_NULL, "phi_ext": NUM_OR_NULL, "gci_fine": NUM_OR_NULL,
-       "gci_coarse": NUM_OR_NULL, "gci_23": NUM_OR_NULL, "asymptotic_ratio": NUM_OR_NULL, "warnings": [STR]}
+       "gci_coarse": NUM_OR_NULL, "gci_23": NUM_OR_NULL, "asymptotic_ratio": NUM_OR_NULL, "warnings": [STR],
+       "*": ANY}
 CONVERGENCE = {"metrics": {"*": [{"group": STR, "points": [{"dx": NUM, "value": NUM_OR_NULL, "status": STR,
                                                            "wall_seconds": NUM_OR_NULL, "*": ANY}],
-                                  "gci": Leaf("an object or null", lambda v: v is None or isinstance(v, dict)),
+                                  "gci": Maybe(GCI),
                                   "fitted_order": NUM_OR_NULL, "note": STR, "*": ANY}]}, "*": ANY}
 CRITICAL = {"variants": [{"label": STR, "critical_cfl": NUM_OR_NULL, "failing_cfl": NUM_OR_NULL,
                           "trials": [{"cfl": NUM, "outcome": STR, "*": ANY}], "*": ANY}], "*": ANY}
@@ -166,6 +176,8 @@ def check(value, schema, file, where=""):
     """`value` against `schema` (a Leaf, {key: schema} with "*" for any other key, or [schema]):
     the value, objects as Checked; a wrong type raises Wrong with the message."""
     key = where or "(top)"
+    if isinstance(schema, Maybe):
+        return None if value is None else check(value, schema.schema, file, where)
     if isinstance(schema, dict):
         if not isinstance(value, dict):
             raise Wrong(f"{file}: key '{key}': found {_found(value)}, expected an object")
@@ -332,7 +344,8 @@ def read_pvd(path):
         try:
             t = float(ds.get("timestep"))
         except (TypeError, ValueError):
-            raise Unreadable(f"{where}: a DataSet whose timestep is {ds.get('timestep')!r}, expected a number") from None
+            raise Unreadable(f"{where}: a DataSet whose timestep is {ds.get('timestep')!r}, expected a number") \
+                from None
         if not ds.get("file"):
             raise Unreadable(f"{where}: a DataSet without a file")
         out.append((t, ds.get("file")))

@@ -5,10 +5,10 @@ probes' time series (probes.csv) and the snapshots at its snapshot times."""
 import math
 
 from .cases.snapshots import snapshot_series
-from .document import Markup, NotRun, cm, esc
+from .checks import FAIL, FAIL_UNGATED, PASS
+from .document import NotRun, cm, esc
 from .sections import fmt
 
-PASS, FAIL = Markup('<font color="#1e7b34"><b>pass</b></font>'), Markup('<font color="#c0392b"><b>FAIL</b></font>')
 MAX_PANELS = 8  # columns of one probe drawn in one figure
 
 
@@ -44,7 +44,7 @@ def checks(ctx, run):
     if entries:
         rows = [["check", "label", "value", "bound", "result"]]
         for c in entries:
-            result = PASS if c.get("pass") else (FAIL if c.get("gated", True) else Markup(f"{FAIL} (known miss, not gated)"))
+            result = PASS if c.get("pass") else FAIL if c.get("gated", True) else FAIL_UNGATED
             rows.append([c.get("name", "?"), c.get("label", ""), fmt(c.get("value"), ".4g"),
                          fmt(c.get("tolerance")), result])
         n_pass = sum(1 for c in entries if c.get("pass"))

@@ -195,7 +195,8 @@ def test_bad(nappe, work):
     corrupt(run, os.path.join(bad, "list"), write("summary.json", lambda s: "[" + s + "]"))
     # Nothing readable: exit 2, no PDF, the message names the file.
     for name, says in (("empty", "no run folder (summary.json) or study folder"),
-                       ("truncated", "summary.json: not valid JSON"), ("list", "summary.json: key '(top)': found a list")):
+                       ("truncated", "summary.json: not valid JSON"),
+                       ("list", "summary.json: key '(top)': found a list")):
         rc, text, m = report(nappe, os.path.join(bad, f"{name}.pdf"), os.path.join(bad, name))
         check(rc == 2 and m is None and not os.path.exists(os.path.join(bad, f"{name}.pdf")),
               f"{name}: exit {rc} (expected 2, no PDF)")
