@@ -84,7 +84,8 @@ def case_sections(rep, a, names, all_runs, studies, user):
         sec = rep.section(f"{k}. {getattr(mod, 'TITLE', None) or name} ({name})")
         ctx = CaseContext(rep, sec, name, [r for r in all_runs if r.case_name == name],
                           [s for s in studies if s.case_name == name], a.source, a.reference,
-                          {"fv_run": a.fv_run, "fv_run_long": a.fv_run_long, "fv_steady_run": a.fv_steady_run})
+                          {"fv_run": a.fv_run, "fv_run_long": a.fv_run_long, "fv_steady_run": a.fv_steady_run,
+                           "user": user})
         contexts.append(ctx)
         if getattr(mod, "INTRO", None):
             ctx.text(mod.INTRO)

@@ -15,6 +15,17 @@ OUTCOME_COLOURS = {"stable": "#2e8b57", "blew_up": "#c0392b", "lost": "#8e44ad",
                    "density": "#2980b9", "energy": "#f1c40f", "error": "#7f8c8d", "pending": "#bdc3c7"}
 
 
+def draw_boundaries(ax, case):
+    """The open boundaries ([[boundary]] rect: inlets, outlets, sinks) of a resolved case.toml, green."""
+    for b in case.get("boundary", []):
+        if isinstance(b.get("rect"), list) and len(b["rect"]) == 4:
+            x0, y0, x1, y1 = b["rect"]
+            ax.add_patch(Rectangle((x0, y0), x1 - x0, y1 - y0, fc="#2e8b57", alpha=0.25, ec="#1e5e3a", hatch="//",
+                                   lw=0.8, zorder=4))
+            ax.annotate(f"{b.get('name', '?')} ({b.get('type', '?')})", ((x0 + x1) / 2, y1), fontsize=6,
+                        color="#1e5e3a", ha="center", xytext=(0, 2), textcoords="offset points")
+
+
 def draw_scene(ax, case, water=True, probes=True, solid_colour="#9e9e9e"):
     """Solids (grey), water at t = 0 (blue), probes (red) of a resolved case.toml dict."""
     for s in case.get("solid", []):
@@ -47,12 +58,15 @@ def draw_scene(ax, case, water=True, probes=True, solid_colour="#9e9e9e"):
                                 xytext=(2, 2), textcoords="offset points")
 
 
-def setup_figure(fig, run):
+def setup_figure(fig, run, boundaries=False):
+    """The scene of a run's case.toml; with `boundaries` (nappe report) its open boundaries too."""
     case = run.case
     if not case:
         raise NotRun("the run folder has no case.toml")
     ax = fig.add_subplot(111)
     draw_scene(ax, case)
+    if boundaries:
+        draw_boundaries(ax, case)
     ax.autoscale_view()
     if "domain" in case and "box" in case["domain"]:
         x0, y0, x1, y1 = case["domain"]["box"]
@@ -62,7 +76,8 @@ def setup_figure(fig, run):
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    ax.set_title(f"setup of {case.get('name', '?')}: solids (grey), water at t = 0 (blue), probes (red)")
+    ax.set_title(f"setup of {case.get('name', '?')}: solids (grey), water at t = 0 (blue), probes (red)"
+                 + (", open boundaries (green)" if boundaries and case.get("boundary") else ""))
 
 
 def scatter_snapshot(ax, snap, field="pressure", scale=1.0, vmin=None, vmax=None, size=None, walls=True):

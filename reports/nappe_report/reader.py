@@ -94,7 +94,7 @@ CASE_CHECK = {"metric": STR, "label": STR, "profile": STR, "reference": NUM, "to
               "min": NUM, "max": NUM, "only_wall": [STR], "*": ANY}
 CASE = {"name": STR, "solid": [{"polygon": [POINT], "*": ANY}],
         "water": [{"polygon": [POINT], "circle": POINT, "rect": POINT, "*": ANY}],
-        "probe": [PROBE], "domain": {"box": POINT, "*": ANY},
+        "probe": [PROBE], "boundary": [{"name": STR, "type": STR, "rect": POINT, "*": ANY}], "domain": {"box": POINT, "*": ANY},
         "time": {"t_end": NUM, "snapshot_times": POINT, "*": ANY}, "check": [CASE_CHECK]}
 
 

@@ -94,7 +94,7 @@ def case_generic(ctx):
         ctx.not_run("setup drawing", "no run of this case (the setup is drawn from a run's resolved case.toml)")
     else:
         with ctx.figure("setup", f"Setup: {run.describe()}", size=(6.6, 3.0)) as fig:
-            plots.setup_figure(fig, run)
+            plots.setup_figure(fig, run, boundaries=ctx.options.get("user", False))
     return run
 
 
