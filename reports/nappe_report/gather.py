@@ -21,7 +21,8 @@ class Inputs:
 
     def lines(self):
         """What was read and skipped, one line each, as the command prints them."""
-        out = [f"read {len(self.runs)} run folders and {len(self.studies)} studies"]
+        n, k = len(self.runs), len(self.studies)
+        out = [f"read {n} run folder{'' if n == 1 else 's'} and {k} stud{'y' if k == 1 else 'ies'}"]
         out += [f"  {e['kind']:5} {e['path']}: {e['what']}" for e in self.read]
         if self.skipped:
             out.append(f"skipped {len(self.skipped)}:")

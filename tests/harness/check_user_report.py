@@ -128,7 +128,7 @@ def test_run(nappe, work):
     rc, text, m = report(nappe, os.path.join(work, "run-report.pdf"), run)
     if not check(rc == 0 and m is not None, f"nappe report of the run: exit {rc}: {text}"):
         return
-    check("read 1 run folders and 0 studies" in text, f"it does not say what it read: {text}")
+    check("read 1 run folder and 0 studies" in text, f"it does not say what it read: {text}")
     check(m["inputs"]["skipped"] == [], f"skipped {m['inputs']['skipped']}")
     check([e["case"] for e in m["inputs"]["read"]] == ["little_tank"], f"read {m['inputs']['read']}")
     nothing_failed(m, "run report")
@@ -183,17 +183,11 @@ def write(name, text):
     return edit
 
 
-def test_bad(nappe, work):
-    # The run and the study of the two tests above (ctest fixtures), corrupted in copies.
-    top = os.path.dirname(work)
-    run, study, bad = os.path.join(top, "run", "run"), os.path.join(top, "study", "study"), work
-    shutil.rmtree(bad, ignore_errors=True)
+def bad_unreadable_runs(nappe, run, bad):
+    """Nothing readable (exit 2, no PDF, the file named); a run of another version beside a good one."""
     os.makedirs(os.path.join(bad, "empty", "nothing"))
-    if not check(os.path.exists(os.path.join(run, "summary.json")), f"no run in {run} (test report.user_run)"):
-        return
     corrupt(run, os.path.join(bad, "truncated"), write("summary.json", lambda s: s[: len(s) // 2]))
     corrupt(run, os.path.join(bad, "list"), write("summary.json", lambda s: "[" + s + "]"))
-    # Nothing readable: exit 2, no PDF, the message names the file.
     for name, says in (("empty", "no run folder (summary.json) or study folder"),
                        ("truncated", "summary.json: not valid JSON"),
                        ("list", "summary.json: key '(top)': found a list")):
@@ -201,7 +195,6 @@ def test_bad(nappe, work):
         check(rc == 2 and m is None and not os.path.exists(os.path.join(bad, f"{name}.pdf")),
               f"{name}: exit {rc} (expected 2, no PDF)")
         check(says in text and "nappe: error: report: nothing readable" in text, f"{name}: message: {text}")
-    # A run of another version beside a good one: the good one reported, the other skipped.
     corrupt(run, os.path.join(bad, "mixed", "old"), set_summary("version", "0.0.1"))
     shutil.copytree(run, os.path.join(bad, "mixed", "good"))
     rc, text, m = report(nappe, os.path.join(bad, "mixed.pdf"), os.path.join(bad, "mixed"))
@@ -209,8 +202,11 @@ def test_bad(nappe, work):
         why = {e["path"]: e["why"] for e in m["inputs"]["skipped"]}
         check(list(why) == ["mixed/old"] and "made by nappe 0.0.1" in why["mixed/old"], f"mixed: skipped {why}")
         check(len(m["inputs"]["read"]) == 1, f"mixed: read {m['inputs']['read']}")
-    # Class 10: each file wrong in one way, each run its own case (its section): that part not
-    # readable, naming the file, the rest drawn.
+
+
+def bad_class10(nappe, run, bad):
+    """Each file wrong in one way, each run its own case (its section): that part not readable,
+    naming the file, the rest drawn; a `$` label drawn."""
     cases = {"metric_string": (set_summary("metrics", {"gauge.p0_max": "high"}), "metrics", "summary.json"),
              "ragged_probes": (write("probes.csv", lambda s: s + "1,2\n"), "probe series", "probes.csv: line"),
              "broken_vtp": (write("snapshot_0001.vtp", lambda s: s[:300]), "snapshots", "snapshot_0001.vtp"),
@@ -218,48 +214,67 @@ def test_bad(nappe, work):
     for name, (edit, _, _) in cases.items():
         corrupt(run, os.path.join(bad, "class10", name), lambda d, e=edit, n=name: (e(d), set_summary("case", n)(d)))
     rc, text, m = report(nappe, os.path.join(bad, "class10.pdf"), os.path.join(bad, "class10"))
-    if check(rc == 0 and m is not None, f"class10: exit {rc}: {text}"):
-        nothing_failed(m, "class10")
-        figs = figures(m)
-        for name, (_, part, says) in cases.items():
-            check(figs.get(f"{name}_setup", {}).get("status") == "ok", f"class10 {name}: setup not drawn")
-            if part is None:
-                continue
-            f = next((f for n, f in figs.items() if n.startswith(name) and part in n), None)
-            check(f is not None and f["status"] == "not readable" and says in f.get("reason", ""),
-                  f"class10 {name}: {part} is {f}")
-        check(figs.get(f"dollar_label_probe_{DOLLAR}", {}).get("status") == "ok", "class10: the $ label not drawn")
-    # A study with half its runs missing: reported with the rest, the missing ones named.
-    if check(os.path.exists(os.path.join(study, "study.json")), f"no study in {study} (test report.user_study)"):
-        half = os.path.join(bad, "half_study")
-        shutil.copytree(study, half)
-        rows = json.load(open(os.path.join(half, "study.json")))["runs"]
-        for row in rows[: len(rows) // 2 + 1]:
-            shutil.rmtree(os.path.join(half, row["folder"]))
-        rc, text, m = report(nappe, os.path.join(bad, "half.pdf"), half)
-        if check(rc == 0 and m is not None, f"half study: exit {rc}: {text}"):
-            skipped = [e for e in m["inputs"]["skipped"] if "no summary.json" in e["why"]]
-            check(len(skipped) == len(rows) // 2 + 1, f"half study: skipped {m['inputs']['skipped']}")
-            nothing_failed(m, "half study")
-        # ... and one whose first run was made by another version: left out of it, and said.
-        old = os.path.join(bad, "old_study")
-        shutil.copytree(study, old)
-        set_summary("version", "0.0.1")(os.path.join(old, rows[0]["folder"]))
-        rc, text, m = report(nappe, os.path.join(bad, "old.pdf"), old)
-        if check(rc == 0 and m is not None, f"old study: exit {rc}: {text}"):
-            why = [e["why"] for e in m["inputs"]["skipped"]]
-            check(len(why) == 1 and "made by nappe 0.0.1" in why[0], f"old study: skipped {why}")
-            check(f"{len(rows) - 1} of {len(rows)} runs" in m["inputs"]["read"][0]["what"], f"old study: {m['inputs']}")
-    # No Python, and a Python without matplotlib: one error line, exit 2.
+    if not check(rc == 0 and m is not None, f"class10: exit {rc}: {text}"):
+        return
+    nothing_failed(m, "class10")
+    figs = figures(m)
+    for name, (_, part, says) in cases.items():
+        check(figs.get(f"{name}_setup", {}).get("status") == "ok", f"class10 {name}: setup not drawn")
+        if part is None:
+            continue
+        f = next((f for n, f in figs.items() if n.startswith(name) and part in n), None)
+        check(f is not None and f["status"] == "not readable" and says in f.get("reason", ""),
+              f"class10 {name}: {part} is {f}")
+    check(figs.get(f"dollar_label_probe_{DOLLAR}", {}).get("status") == "ok", "class10: the $ label not drawn")
+
+
+def bad_studies(nappe, study, bad):
+    """A study with half its runs missing, and one with a run of another version: reported with
+    the rest, the ones left out named with why."""
+    half = os.path.join(bad, "half_study")
+    shutil.copytree(study, half)
+    rows = json.load(open(os.path.join(half, "study.json")))["runs"]
+    for row in rows[: len(rows) // 2 + 1]:
+        shutil.rmtree(os.path.join(half, row["folder"]))
+    rc, text, m = report(nappe, os.path.join(bad, "half.pdf"), half)
+    if check(rc == 0 and m is not None, f"half study: exit {rc}: {text}"):
+        skipped = [e for e in m["inputs"]["skipped"] if "no summary.json" in e["why"]]
+        check(len(skipped) == len(rows) // 2 + 1, f"half study: skipped {m['inputs']['skipped']}")
+        nothing_failed(m, "half study")
+    old = os.path.join(bad, "old_study")
+    shutil.copytree(study, old)
+    set_summary("version", "0.0.1")(os.path.join(old, rows[0]["folder"]))
+    rc, text, m = report(nappe, os.path.join(bad, "old.pdf"), old)
+    if check(rc == 0 and m is not None, f"old study: exit {rc}: {text}"):
+        why = [e["why"] for e in m["inputs"]["skipped"]]
+        check(len(why) == 1 and "made by nappe 0.0.1" in why[0], f"old study: skipped {why}")
+        check(f"{len(rows) - 1} of {len(rows)} runs" in m["inputs"]["read"][0]["what"], f"old study: {m['inputs']}")
+
+
+def bad_python(nappe, run, bad):
+    """No Python, and a Python without matplotlib: one error line, exit 2."""
     bare = os.path.join(bad, "python-bare")
     with open(bare, "w") as f:
         f.write("#!/bin/sh\nexec /usr/bin/python3 -S \"$@\"\n")  # -S: no site packages (no numpy, matplotlib)
     os.chmod(bare, 0o755)
-    for python, says in (("/nonexistent/python3", "no Python at /nonexistent/python3"),
-                         (bare, "cannot import")):
+    for python, says in (("/nonexistent/python3", "no Python at /nonexistent/python3"), (bare, "cannot import")):
         rc, text, m = report(nappe, os.path.join(bad, "nopython.pdf"), run, env={**os.environ, "NAPPE_PYTHON": python})
         check(rc == 2 and text.startswith("nappe: error: report:") and says in text and text.count("\n") == 1,
               f"NAPPE_PYTHON={python}: exit {rc}: {text}")
+
+
+def test_bad(nappe, work):
+    # The run and the study of the two tests above (ctest fixtures), corrupted in copies.
+    top = os.path.dirname(work)
+    run, study = os.path.join(top, "run", "run"), os.path.join(top, "study", "study")
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    if check(os.path.exists(os.path.join(run, "summary.json")), f"no run in {run} (test report.user_run)"):
+        bad_unreadable_runs(nappe, run, work)
+        bad_class10(nappe, run, work)
+        bad_python(nappe, run, work)
+    if check(os.path.exists(os.path.join(study, "study.json")), f"no study in {study} (test report.user_study)"):
+        bad_studies(nappe, study, work)
 
 
 def main():
