@@ -114,6 +114,15 @@ class Wrong(Exception):
     pass
 
 
+def _whole(read):
+    """A dict method that reads the whole object: it reads the wrong keys too (Checked)."""
+    def method(self):
+        if self.bad:
+            raise Unreadable(next(iter(self.bad.values())))
+        return read(self)
+    return method
+
+
 class Checked(dict):
     """A JSON/TOML object whose keys of the wrong type are held apart: reading one raises
     Unreadable with the file, the key and what was found."""
@@ -135,26 +144,8 @@ class Checked(dict):
     def __bool__(self):  # an object whose keys are all wrong is not an empty one
         return bool(self.bad) or len(self) > 0
 
-    def _whole(self):
-        """Reading the whole object reads its wrong keys too."""
-        if self.bad:
-            raise Unreadable(next(iter(self.bad.values())))
-
-    def items(self):
-        self._whole()
-        return super().items()
-
-    def values(self):
-        self._whole()
-        return super().values()
-
-    def keys(self):
-        self._whole()
-        return super().keys()
-
-    def __iter__(self):
-        self._whole()
-        return super().__iter__()
+    items, values, keys, __iter__ = (_whole(dict.items), _whole(dict.values), _whole(dict.keys),
+                                     _whole(dict.__iter__))
 
     def problems(self):
         """Every wrong key at any depth, in words."""
