@@ -280,13 +280,16 @@ class Fields(dict):
         raise Unreadable(f"{shown(self.path)}: no point array '{key}'")
 
 
+def _xml_root(path, what):
+    try:
+        return ET.parse(path).getroot()
+    except (OSError, ET.ParseError) as e:
+        raise Unreadable(f"{shown(path)}: not a readable {what} ({e})") from None
+
+
 def read_vtp(path):
     """An ASCII .vtp of nappe's VTK writer as {"time", "points" (n x 2), <array>: np.array}."""
-    where = shown(path)
-    try:
-        root = ET.parse(path).getroot()
-    except (OSError, ET.ParseError) as e:
-        raise Unreadable(f"{where}: not a readable VTK file ({e})") from None
+    where, root = shown(path), _xml_root(path, "VTK file")
     out = {"time": math.nan}
     try:
         for da in root.iter("DataArray"):
@@ -325,11 +328,7 @@ def first_line(path):
 
 def read_pvd(path):
     """[(time, file)] of a snapshots.pvd, as written (the files relative to its folder)."""
-    where = shown(path)
-    try:
-        root = ET.parse(path).getroot()
-    except (OSError, ET.ParseError) as e:
-        raise Unreadable(f"{where}: not a readable VTK collection ({e})") from None
+    where, root = shown(path), _xml_root(path, "VTK collection")
     out = []
     for ds in root.iter("DataSet"):
         try:
