@@ -11,11 +11,11 @@ run:   the run's report is written (exit 0) and its manifest lists nothing faile
 study: the same for the study folder: the convergence plot, the GCI table, the sweep table and
        an accuracy-against-cost chart (against the Richardson extrapolation) are there.
 bad:   a folder with no runs, a truncated summary.json, a summary.json that is a list: exit 2, no
-       PDF, the message names the file; a study with half its runs missing, a run of another
-       version (loose, and in a study): exit 0 with the rest, each skipped one named with why; a string where a number
-       goes, a ragged probes.csv, a broken .vtp: that part "not readable" naming the file and
-       the rest drawn; a `$` in a probe's name: drawn; no Python, a Python without matplotlib:
-       one `nappe: error:` line, exit 2.
+       PDF, each named with why; a study with half its runs missing, a run of another version
+       (loose, and in a study): exit 0 with the rest, each left out named with why; a string
+       where a number goes, a ragged probes.csv, a broken .vtp: that part "not readable" naming
+       the file, the rest drawn; a `$` (broken mathtext) in a probe's name: drawn; no Python, a
+       Python without matplotlib: one `nappe: error:` line, exit 2.
 """
 import json
 import os
@@ -183,39 +183,40 @@ def write(name, text):
     return edit
 
 
-def bad_unreadable_runs(nappe, run, bad):
-    """Nothing readable (exit 2, no PDF, the file named); a run of another version beside a good one."""
+def bad_nothing_readable(nappe, run, bad):
+    """A folder with no runs, a truncated summary.json, one that is a list: exit 2, no PDF, each
+    named with why."""
     os.makedirs(os.path.join(bad, "empty", "nothing"))
     corrupt(run, os.path.join(bad, "truncated"), write("summary.json", lambda s: s[: len(s) // 2]))
     corrupt(run, os.path.join(bad, "list"), write("summary.json", lambda s: "[" + s + "]"))
-    for name, says in (("empty", "no run folder (summary.json) or study folder"),
-                       ("truncated", "summary.json: not valid JSON"),
-                       ("list", "summary.json: key '(top)': found a list")):
-        rc, text, m = report(nappe, os.path.join(bad, f"{name}.pdf"), os.path.join(bad, name))
-        check(rc == 2 and m is None and not os.path.exists(os.path.join(bad, f"{name}.pdf")),
-              f"{name}: exit {rc} (expected 2, no PDF)")
-        check(says in text and "nappe: error: report: nothing readable" in text, f"{name}: message: {text}")
-    corrupt(run, os.path.join(bad, "mixed", "old"), set_summary("version", "0.0.1"))
-    shutil.copytree(run, os.path.join(bad, "mixed", "good"))
-    rc, text, m = report(nappe, os.path.join(bad, "mixed.pdf"), os.path.join(bad, "mixed"))
-    if check(rc == 0 and m is not None, f"mixed: exit {rc}: {text}"):
-        why = {e["path"]: e["why"] for e in m["inputs"]["skipped"]}
-        check(list(why) == ["mixed/old"] and "made by nappe 0.0.1" in why["mixed/old"], f"mixed: skipped {why}")
-        check(len(m["inputs"]["read"]) == 1, f"mixed: read {m['inputs']['read']}")
+    names = ("empty", "truncated", "list")
+    rc, text, m = report(nappe, os.path.join(bad, "nothing.pdf"), *[os.path.join(bad, n) for n in names])
+    check(rc == 2 and m is None and not os.path.exists(os.path.join(bad, "nothing.pdf")),
+          f"nothing readable: exit {rc} (expected 2, no PDF)")
+    check("nappe: error: report: nothing readable" in text, f"nothing readable: message: {text}")
+    said = {line.split(": ", 1)[0].strip(): line for line in text.splitlines() if ": " in line}  # path: why
+    for name, says in zip(names, ("no run folder (summary.json) or study folder", "summary.json: not valid JSON",
+                                  "summary.json: key '(top)': found a list")):
+        check(says in said.get(f"{os.path.basename(bad)}/{name}", ""), f"{name}: not said ({says}): {text}")
 
 
-def bad_class10(nappe, run, bad):
-    """Each file wrong in one way, each run its own case (its section): that part not readable,
-    naming the file, the rest drawn; a `$` label drawn."""
+def bad_parts(nappe, run, bad):
+    """Class 10: each file wrong in one way, each run its own case (its section): that part not
+    readable, naming the file, the rest drawn; a `$` label drawn. And a run of another version
+    beside them: skipped, and said."""
     cases = {"metric_string": (set_summary("metrics", {"gauge.p0_max": "high"}), "metrics", "summary.json"),
              "ragged_probes": (write("probes.csv", lambda s: s + "1,2\n"), "probe series", "probes.csv: line"),
              "broken_vtp": (write("snapshot_0001.vtp", lambda s: s[:300]), "snapshots", "snapshot_0001.vtp"),
              "dollar_label": (write("probes.csv", lambda s: s.replace("gauge.", DOLLAR + ".", 1)), None, None)}
     for name, (edit, _, _) in cases.items():
         corrupt(run, os.path.join(bad, "class10", name), lambda d, e=edit, n=name: (e(d), set_summary("case", n)(d)))
+    corrupt(run, os.path.join(bad, "class10", "old"), set_summary("version", "0.0.1"))
     rc, text, m = report(nappe, os.path.join(bad, "class10.pdf"), os.path.join(bad, "class10"))
     if not check(rc == 0 and m is not None, f"class10: exit {rc}: {text}"):
         return
+    why = {e["path"]: e["why"] for e in m["inputs"]["skipped"]}
+    check(list(why) == ["class10/old"] and "made by nappe 0.0.1" in why["class10/old"], f"class10: skipped {why}")
+    check(sorted(e["case"] for e in m["inputs"]["read"]) == sorted(cases), f"class10: read {m['inputs']['read']}")
     nothing_failed(m, "class10")
     figs = figures(m)
     for name, (_, part, says) in cases.items():
@@ -231,24 +232,24 @@ def bad_class10(nappe, run, bad):
 def bad_studies(nappe, study, bad):
     """A study with half its runs missing, and one with a run of another version: reported with
     the rest, the ones left out named with why."""
-    half = os.path.join(bad, "half_study")
+    half, old = os.path.join(bad, "half_study"), os.path.join(bad, "old_study")
     shutil.copytree(study, half)
+    shutil.copytree(study, old)
     rows = json.load(open(os.path.join(half, "study.json")))["runs"]
     for row in rows[: len(rows) // 2 + 1]:
         shutil.rmtree(os.path.join(half, row["folder"]))
-    rc, text, m = report(nappe, os.path.join(bad, "half.pdf"), half)
-    if check(rc == 0 and m is not None, f"half study: exit {rc}: {text}"):
-        skipped = [e for e in m["inputs"]["skipped"] if "no summary.json" in e["why"]]
-        check(len(skipped) == len(rows) // 2 + 1, f"half study: skipped {m['inputs']['skipped']}")
-        nothing_failed(m, "half study")
-    old = os.path.join(bad, "old_study")
-    shutil.copytree(study, old)
-    set_summary("version", "0.0.1")(os.path.join(old, rows[0]["folder"]))
-    rc, text, m = report(nappe, os.path.join(bad, "old.pdf"), old)
-    if check(rc == 0 and m is not None, f"old study: exit {rc}: {text}"):
-        why = [e["why"] for e in m["inputs"]["skipped"]]
-        check(len(why) == 1 and "made by nappe 0.0.1" in why[0], f"old study: skipped {why}")
-        check(f"{len(rows) - 1} of {len(rows)} runs" in m["inputs"]["read"][0]["what"], f"old study: {m['inputs']}")
+    set_summary("version", "0.0.1")(os.path.join(old, rows[-1]["folder"]))
+    rc, text, m = report(nappe, os.path.join(bad, "studies.pdf"), half, old)
+    if not check(rc == 0 and m is not None, f"studies: exit {rc}: {text}"):
+        return
+    nothing_failed(m, "studies")
+    missing = [e for e in m["inputs"]["skipped"] if e["path"].startswith("half_study") and "no summary.json" in e["why"]]
+    check(len(missing) == len(rows) // 2 + 1, f"half study: skipped {m['inputs']['skipped']}")
+    other = [e for e in m["inputs"]["skipped"] if e["path"].startswith("old_study")]
+    check(len(other) == 1 and "made by nappe 0.0.1" in other[0]["why"], f"old study: skipped {other}")
+    what = {e["path"]: e["what"] for e in m["inputs"]["read"]}
+    check(f"{len(rows) - len(missing)} of {len(rows)} runs" in what.get("bad/half_study", "")
+          and f"{len(rows) - 1} of {len(rows)} runs" in what.get("bad/old_study", ""), f"studies: read {what}")
 
 
 def bad_python(nappe, run, bad):
@@ -270,8 +271,8 @@ def test_bad(nappe, work):
     shutil.rmtree(work, ignore_errors=True)
     os.makedirs(work)
     if check(os.path.exists(os.path.join(run, "summary.json")), f"no run in {run} (test report.user_run)"):
-        bad_unreadable_runs(nappe, run, work)
-        bad_class10(nappe, run, work)
+        bad_nothing_readable(nappe, run, work)
+        bad_parts(nappe, run, work)
         bad_python(nappe, run, work)
     if check(os.path.exists(os.path.join(study, "study.json")), f"no study in {study} (test report.user_study)"):
         bad_studies(nappe, study, work)
