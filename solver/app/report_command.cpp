@@ -89,11 +89,10 @@ int run_report(const ReportArgs& a) {
   }
   const std::string out = a.out.empty() ? default_out(a.paths.front()) : a.out;
   const std::string manifest = a.manifest.empty() ? fs::path(out).replace_extension(".json").string() : a.manifest;
-  std::vector<std::string> args{python, script.string()};
+  // The paths after "--": one that starts with '-' is a path, not an option of the script.
+  std::vector<std::string> args{python,   script.string(),   "--out",  out, "--manifest",
+                                manifest, "--nappe-version", kVersion, "--"};
   args.insert(args.end(), a.paths.begin(), a.paths.end());
-  for (const std::string& s : {std::string("--out"), out, std::string("--manifest"), manifest,
-                               std::string("--nappe-version"), std::string(kVersion)})
-    args.push_back(s);
   return run_child(args);
 }
 
