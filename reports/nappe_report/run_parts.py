@@ -17,12 +17,11 @@ def outcome(ctx, run):
     sm = run.summary
     oc = sm.get("outcome") or {}
     verdict = oc.get("verdict", "not recorded")
-    steady = sm.get("steady")
-    words = {True: f"steady at t = {fmt(sm.get('t_steady'), '.4g')} s", False: "not steady by t_end", None: ""}[steady]
-    ctx.text(f"<b>Outcome of {esc(run.case_name)}</b>: the run {esc(run.status)}"
-             f"{esc(' (' + sm.get('stop_cause') + ')') if sm.get('stop_cause') else ''}; stability verdict "
-             f"<b>{esc(verdict)}</b> (solver/stability: the most severe detector that fired){'; ' if words else ''}"
-             f"{esc(words)}.")
+    ended = run.status + (f" ({sm['stop_cause']})" if sm.get("stop_cause") else "")
+    steady = {True: f"; steady at t = {fmt(sm.get('t_steady'), '.4g')} s", False: "; not steady by t_end",
+              None: ""}[sm.get("steady")]
+    ctx.text(f"<b>Outcome of {esc(run.case_name)}</b>: the run {esc(ended)}; stability verdict <b>{esc(verdict)}</b> "
+             f"(solver/stability: the most severe detector that fired){esc(steady)}.")
     if sm.get("diagnosis"):
         ctx.text(f"Diagnosis: {esc(sm['diagnosis'])}")
     for w in sm.get("warnings") or []:
