@@ -9,7 +9,7 @@ import subprocess
 
 from . import checks, maps, plots
 from .document import cm, esc
-from .data import read_json, shown
+from .data import Unreadable, read_json, shown
 
 
 def fmt(v, spec=".4g"):
@@ -64,7 +64,10 @@ def gci_of(studies, metric):
     the quantity it measures (x, or x_axis, x_star, ...)."""
     base = metric[:-len("_error")] if metric.endswith("_error") else None
     for s in studies:
-        conv = ((s.convergence or {}).get("metrics", {}) or {})
+        try:
+            conv = ((s.convergence or {}).get("metrics", {}) or {})
+        except Unreadable:  # the study's own convergence section says so
+            continue
         names = [metric] + ([m for m in conv if m == base or m.startswith(f"{base}_")] if base else [])
         for name in names:
             for e in conv.get(name, []):
@@ -91,7 +94,7 @@ def case_generic(ctx):
         ctx.not_run("setup drawing", "no run of this case (the setup is drawn from a run's resolved case.toml)")
     else:
         with ctx.figure("setup", f"Setup: {run.describe()}", size=(6.6, 3.0)) as fig:
-            plots.setup_figure(fig, run)
+            plots.setup_figure(fig, run, boundaries=ctx.options.get("user", False))
     return run
 
 
@@ -236,6 +239,12 @@ def performance_targets(rep, sec, bench):
 
 
 def performance(rep, sec, contexts, studies, bench_files):
+    if bench_files is not None:  # None: the report of a user's runs, not of the solver (nappe report)
+        solver_benchmarks(rep, sec, bench_files)
+    run_throughput(rep, sec, contexts, studies)
+
+
+def solver_benchmarks(rep, sec, bench_files):
     bench = next((read_json(p) for p in bench_files if p and os.path.exists(p)), None)
     if bench and bench.get("verdicts"):
         performance_targets(rep, sec, bench)
@@ -257,6 +266,9 @@ def performance(rep, sec, contexts, studies, bench_files):
     else:
         rep.not_run(sec, "micro-benchmark table", "no bench/results.json (run nappe_bench with "
                     "--benchmark_out=bench/results.json --benchmark_out_format=json)")
+
+
+def run_throughput(rep, sec, contexts, studies):
     rows = [["case / study", "\u0394 (m)", "fluid + wall", "steps", "wall s", "CPU s", "threads",
              "updates / CPU s", "peak RSS"]]
     seen = set()
@@ -295,3 +307,12 @@ def inputs(rep, sec, studies, runs):
     if len(loose) > 1:
         rep.text(sec, "Run folders given directly (not through a study):")
         rep.table(sec, loose, widths=[6.5 * cm, 2.4 * cm, 1.5 * cm, 1.2 * cm, 1.1 * cm, 5.1 * cm])
+
+
+def skipped(rep, sec, entries):
+    """What `nappe report` was given and did not read, and why (gather.py)."""
+    if not entries:
+        rep.text(sec, "Nothing given was skipped.")
+        return
+    rep.text(sec, f"<b>Skipped</b> ({len(entries)}): given, or named by a study, and not read.")
+    rep.table(sec, [["path", "why"]] + [[e["path"], e["why"]] for e in entries], widths=[5 * cm, 11.8 * cm])
