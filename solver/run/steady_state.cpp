@@ -35,8 +35,8 @@ bool constant_since_start(const SteadySeries& s, std::size_t m, std::size_t last
 // Rules 1 and 2 for metric m over the samples first..last of the two windows that end at
 // t[last]: the relative change of its window means and the span of its quarter-window means
 // over its mean; false where they cannot be read.
-bool read_metric(const SteadySeries& s, std::size_t m, std::size_t first, std::size_t last, double W,
-                 double& change, double& span) {
+bool read_metric(const SteadySeries& s, std::size_t m, std::size_t first, std::size_t last, double W, double& change,
+                 double& span) {
   const double tl = s.t[last];
   std::array<double, kQuarters> sum{};
   std::array<int, kQuarters> count{};

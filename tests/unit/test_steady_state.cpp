@@ -93,7 +93,9 @@ TEST(SteadyRule, APoolThatStillFillsIsNotSteady) {
   EXPECT_EQ(steady_time(gauge, filling, 6, true, &m), -1.0);
   EXPECT_NEAR(m["storage_rate"], 0.04, 1e-6);
   // Storage still, the same gauge: steady at 2 W.
-  EXPECT_NEAR(steady_time(gauge, [](double) { return 0.3; }, 6, true, &m), 1.0, 1e-9);
+  EXPECT_NEAR(steady_time(
+                  gauge, [](double) { return 0.3; }, 6, true, &m),
+              1.0, 1e-9);
   EXPECT_NEAR(m["storage_rate"], 0.0, 1e-9);
   // Without open boundaries the storage is not read.
   EXPECT_NEAR(steady_time(gauge, filling, 6, false), 1.0, 1e-9);
@@ -117,16 +119,15 @@ TEST(SteadyRule, RefusesAMetricThatIsNotAColumn) {
 TEST(SteadyRule, RefusesRulesThatCannotFire) {
   const auto read = [](const std::string& steady) {
     return parse_case_string(
-        "name = \"s\"\n[time]\nt_end = 2\noutput_interval = 0.01\n[[water]]\nrect = [0, 0, 1, 1]\n[steady]\n" +
-            steady,
+        "name = \"s\"\n[time]\nt_end = 2\noutput_interval = 0.01\n[[water]]\nrect = [0, 0, 1, 1]\n[steady]\n" + steady,
         "s.toml");
   };
   EXPECT_NO_THROW(read("metrics = [\"fluid\"]\nwindow = 0.5\nmin_time = 1.0\n"));
-  EXPECT_THROW(read("metrics = [\"t\"]\n"), CaseError);                            // the time column
-  EXPECT_THROW(read("metrics = [\"fluid\"]\nmin_time = 3.0\n"), CaseError);        // after t_end
-  EXPECT_THROW(read("metrics = [\"fluid\"]\nwindow = 1.5\n"), CaseError);          // 2 W > t_end
-  EXPECT_THROW(read("metrics = [\"fluid\"]\nwindow = 0.02\n"), CaseError);         // < 4 output intervals
-  EXPECT_THROW(read("metrics = [\"fluid\"]\nfluctuation = 0\n"), CaseError);       // must be > 0
+  EXPECT_THROW(read("metrics = [\"t\"]\n"), CaseError);                       // the time column
+  EXPECT_THROW(read("metrics = [\"fluid\"]\nmin_time = 3.0\n"), CaseError);   // after t_end
+  EXPECT_THROW(read("metrics = [\"fluid\"]\nwindow = 1.5\n"), CaseError);     // 2 W > t_end
+  EXPECT_THROW(read("metrics = [\"fluid\"]\nwindow = 0.02\n"), CaseError);    // < 4 output intervals
+  EXPECT_THROW(read("metrics = [\"fluid\"]\nfluctuation = 0\n"), CaseError);  // must be > 0
   EXPECT_THROW(read("metrics = [\"fluid\"]\nstorage = -0.01\n"), CaseError);
 }
 
