@@ -2,8 +2,10 @@
 // How a command that ended with an exception exits: one line on stderr, then the exit code
 // of run/run_status.hpp that the exception's kind decides: bad input (a case, study or
 // manifest file: CaseError, StudyError) kBadInput, an output that could not be written
-// (WriteError) kWriteFailed, anything else (a bug) kInternalError. Every subcommand ends its
-// catch block with it, so the mapping lives here once.
+// (WriteError) kWriteFailed, memory exhausted past the up-front size check (std::bad_alloc:
+// a case too large for the limit, io/memory_limit.hpp) kBadInput, anything else (a bug)
+// kInternalError. The line is printable: control characters (a NUL or newline from a key)
+// appear as \xNN. Every subcommand ends its catch block with it, so the mapping lives here once.
 #include <string>
 
 namespace nappe {

@@ -19,6 +19,7 @@
 #include "input/case_file.hpp"
 #include "io/checked_file.hpp"
 #include "io/limits.hpp"
+#include "io/memory_limit.hpp"
 #include "run/simulation.hpp"
 #include "version.hpp"
 
@@ -150,7 +151,8 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
 
 // The case of `run` or `check`: resolved (resolve_case), read with the overrides (--set, then
 // --dx and --t-end), and refused at an absurd size before anything is allocated: about 400
-// bytes per particle, against the machine's memory.
+// bytes per particle (open boundaries' buffers and inflow included), against the memory this
+// process may use (io/memory_limit.hpp: physical memory, RLIMIT_AS, the cgroup's limit).
 Case load_sized_case(const CaseOptions& o) {
   std::vector<std::string> overrides = o.sets;
   if (o.dx > 0) overrides.push_back(fmt::format("discretisation.dx={:.17g}", o.dx));
@@ -158,12 +160,12 @@ Case load_sized_case(const CaseOptions& o) {
   const std::string path = resolve_case(o.case_arg);
   Case c = load_case(path, overrides);
   const double n_est = estimate_particle_count(c);
-  const double mem_bytes = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
-  if (!(n_est * 400.0 <= 0.8 * mem_bytes))
+  const MemoryLimit mem = memory_limit();
+  if (!(n_est * 400.0 <= 0.8 * mem.bytes))
     throw CaseError(
-        fmt::format("{}: key 'discretisation.dx': dx = {:g} m needs about {:.3g} particles ({:.3g} GiB); "
-                    "this machine has {:.3g} GiB: use a larger dx",
-                    path, c.dx, n_est, n_est * 400.0 / (1 << 30), mem_bytes / (1 << 30)));
+        fmt::format("{}: key 'discretisation.dx': dx = {:g} m needs about {:.3g} particles ({:.3g} GiB, open "
+                    "boundaries' buffers and inflow included); this process may use {:.3g} GiB ({}): use a larger dx",
+                    path, c.dx, n_est, n_est * 400.0 / (1 << 30), mem.bytes / (1 << 30), mem.source));
   return c;
 }
 

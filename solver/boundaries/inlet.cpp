@@ -64,6 +64,16 @@ class Inlet final : public OpenBoundary {
   }
 
   std::vector<double> save_state() const override { return {double(rows_), u_}; }
+  // Rows a whole number the buffer can hold; U the discharge's q / (N dx), or (level mode) >= 0.
+  std::string state_problem(const std::vector<double>& s) const override {
+    if (s.size() != 2) return fmt::format("{} numbers, not 2 (rows, velocity)", s.size());
+    if (!(s[0] >= 1 && s[0] <= double(max_rows_) && s[0] == std::floor(s[0])))
+      return fmt::format("{} rows; the buffer holds 1 to {}", s[0], max_rows_);
+    const double u = by_level_ ? s[1] : q_ / (s[0] * dx_);
+    if (!(std::isfinite(s[1]) && s[1] >= 0 && s[1] == u))
+      return fmt::format("velocity {} m/s{}", s[1], by_level_ ? "" : fmt::format(", not q / (N dx) = {} m/s", u));
+    return "";
+  }
   void load_state(const std::vector<double>& s) override {
     if (s.size() == 2) {
       rows_ = static_cast<long>(s[0]);

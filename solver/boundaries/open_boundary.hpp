@@ -50,6 +50,9 @@ class OpenBoundary {
   // What the boundary remembers across steps, for restart files.
   virtual std::vector<double> save_state() const { return {}; }
   virtual void load_state(const std::vector<double>& /*state*/) {}
+  // What is wrong with a restart file's state for this boundary ("" when nothing), asked before
+  // load_state(); the run then refuses a state that save_state() does not give back unchanged.
+  virtual std::string state_problem(const std::vector<double>& /*state*/) const { return ""; }
 
  protected:
   TypedTable spec_;
@@ -82,9 +85,11 @@ std::vector<std::unique_ptr<OpenBoundary>> make_open_boundaries(const Case& c);
 // The rates of every buffer particle (after evaluate_rates).
 void impose_open_boundaries(const std::vector<std::unique_ptr<OpenBoundary>>& bs, const Particles& ps, Rates& r);
 
-// Checks of the [[boundary]] tables against each other, the solids and the domain (the case
-// reader calls it): a buffer overlapping a solid or outside the domain box, thinner than the
-// kernel support, an outlet upstream of an inlet. Throws CaseError naming the file and key.
+// Checks of the [[boundary]] tables against each other, the solids, the water and the domain
+// (the case reader calls it): a region larger than 1e7 dx^2, a buffer overlapping a solid or
+// outside the domain box, thinner than the kernel support, an outlet upstream of an inlet, an
+// inlet off the particle lattice or with no solid under its bed, `q` given in level mode, two
+// regions that overlap, water covering a buffer. Throws CaseError naming the file and key.
 void check_open_boundaries(const Case& c);
 
 // The region [x0, y0, x1, y1] of a boundary table (every type has `rect`).

@@ -180,6 +180,31 @@ double Scene::distance_to_solid(double x, double y) const {
   return d;
 }
 
+namespace {
+
+// The particles open boundaries add (boundaries/): a buffer full (a particle per dx^2 of its
+// region) and the fluid that inlets bring in over the run (discharge: q t_end per unit width;
+// level: as much as the domain holds), the domain's fluid no more than the domain box holds.
+double open_boundary_particles(const Case& c, double water_area) {
+  if (c.boundaries.empty()) return 0;
+  double X0 = kInf, Y0 = kInf, X1 = -kInf, Y1 = -kInf, buffers = 0, inflow = 0;
+  for (const auto& w : c.water) w.shape.extend_bounds(X0, Y0, X1, Y1);
+  for (const auto& s : c.solids) s.shape.extend_bounds(X0, Y0, X1, Y1);
+  for (const auto& b : c.boundaries) {
+    const Rect r = rect_of(b);
+    Polygon::rectangle(r.x0, r.y0, r.x1, r.y1).extend_bounds(X0, Y0, X1, Y1);
+    if (!type_of(b).is_buffer()) continue;
+    buffers += (r.x1 - r.x0) * (r.y1 - r.y0);
+    if (type_of(b).role == BoundaryRole::inlet)
+      inflow += b.get_str("mode") == "level" ? kInf : std::abs(b.get("q")) * c.t_end;
+  }
+  const double box = c.domain_auto ? 1.44 * (X1 - X0) * (Y1 - Y0) : (c.domain[2] - c.domain[0]) * (c.domain[3] - c.domain[1]);
+  const double domain_fluid = std::min(water_area + inflow, std::max(box, water_area));
+  return (buffers + domain_fluid - water_area) / (c.dx * c.dx);
+}
+
+}  // namespace
+
 double estimate_particle_count(const Case& c) {
   double area = 0, perimeter = 0;
   for (const auto& w : c.water) area += std::abs(w.shape.signed_area());
@@ -190,7 +215,7 @@ double estimate_particle_count(const Case& c) {
       perimeter += std::hypot(b[0] - a[0], b[1] - a[1]);
     }
   const double layers = 1.0 + std::ceil(kernel_support_factor(c.kernel) * c.h() / c.dx);
-  return area / (c.dx * c.dx) + perimeter / c.dx * layers;
+  return area / (c.dx * c.dx) + perimeter / c.dx * layers + open_boundary_particles(c, area);
 }
 
 namespace {

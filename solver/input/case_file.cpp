@@ -78,6 +78,21 @@ const toml::array* array_of_tables(Reader& r, const toml::table& root, const std
   return a;
 }
 
+// A number key of a [[probe]] or [[boundary]] table: finite (`q = inf`, `wall_offset = nan`
+// mean nothing) and in its declared range.
+double typed_number(const Reader& r, const toml::node& node, const std::string& full, const KeyDecl& k) {
+  double v = 0;
+  if (auto f = node.as_floating_point()) v = f->get();
+  else if (auto i = node.as_integer()) v = static_cast<double>(i->get());
+  else r.fail(full, &node, fmt::format("found {}, expected a number ({})", show(node), k.unit));
+  if (!std::isfinite(v) || v < k.lo || v > k.hi || (k.lo_open && v == k.lo)) {
+    const std::string lo = k.lo == -kInf ? "(-inf" : fmt::format("{}{}", k.lo_open ? "(" : "[", k.lo);
+    const std::string hi = k.hi == kInf ? "inf)" : fmt::format("{}]", k.hi);
+    r.fail(full, &node, fmt::format("found {}, allowed a finite number in {}, {} ({})", v, lo, hi, k.unit));
+  }
+  return v;
+}
+
 // [[probe]] and [[boundary]]: tables typed by their `type`, whose keys the type declares
 // (probes/probe_types.hpp, boundaries/open_boundary.hpp). `what` names the family in messages.
 template <class Type>
@@ -115,9 +130,7 @@ void read_typed_tables(Reader& r, const toml::table& root, const std::string& ta
       if (!pk) r.fail(prefix + key, &node, fmt::format("unknown key for a '{}' {}; allowed: {}", type, what, allowed));
       switch (pk->kind) {
         case ParamKind::number:
-          if (auto f = node.as_floating_point()) spec.params[key] = f->get();
-          else if (auto i = node.as_integer()) spec.params[key] = static_cast<double>(i->get());
-          else r.fail(prefix + key, &node, fmt::format("found {}, expected a number ({})", show(node), pk->unit));
+          spec.params[key] = typed_number(r, node, prefix + key, *pk);
           break;
         case ParamKind::vector:
           spec.params[key] = r.numbers(&node, prefix + key, 0, "an array of numbers");

@@ -26,13 +26,36 @@ struct Fail {
   }
 };
 
-void check_name(const std::string& name, const Fail& fail) {
+// The plain-name rule: 1-100 bytes, no '/', '\' or control character, not "." or ".."; a
+// table's name also becomes a probes.csv column or a CSV file's name, so no ',' or '"' there.
+bool plain_name(const std::string& name, bool csv) {
   bool plain = !name.empty() && name != "." && name != ".." && name.size() <= 100;
-  for (unsigned char ch : name) plain = plain && ch >= 0x20 && ch != 0x7f && ch != '/' && ch != '\\';
-  if (!plain)
+  for (unsigned char ch : name)
+    plain = plain && ch >= 0x20 && ch != 0x7f && ch != '/' && ch != '\\' && !(csv && (ch == ',' || ch == '"'));
+  return plain;
+}
+
+void check_name(const std::string& name, const Fail& fail) {
+  if (!plain_name(name, false))
     fail("name",
          "must be a plain name (1-100 characters, no '/', '\\', control characters, not \".\" or \"..\"): it "
          "names the run folder runs/<name>");
+}
+
+// The names of [[probe]], [[boundary]], [[solid]] and [[water]] tables: a probe's name begins its
+// probes.csv columns and names its files (<name>_points.csv in the run folder), and every name
+// is written to the resolved case.toml and the messages.
+void check_table_names(const Case& c, const Fail& fail) {
+  const auto check = [&](const char* table, std::size_t k, const std::string& name) {
+    if (!plain_name(name, true))
+      fail(fmt::format("{}[{}].name", table, k),
+           "must be a plain name (1-100 characters, no '/', '\\', ',', '\"', control characters, not \".\" or "
+           "\"..\"): it names files in the run folder and probes.csv columns");
+  };
+  for (std::size_t k = 0; k < c.probes.size(); ++k) check("probe", k, c.probes[k].name);
+  for (std::size_t k = 0; k < c.boundaries.size(); ++k) check("boundary", k, c.boundaries[k].name);
+  for (std::size_t k = 0; k < c.solids.size(); ++k) check("solid", k, c.solids[k].name);
+  for (std::size_t k = 0; k < c.water.size(); ++k) check("water", k, c.water[k].name);
 }
 
 void check_counts(const Case& c, const Fail& fail) {
@@ -199,6 +222,7 @@ double polygon_thickness(const Polygon& p) {
 void validate_case(const Case& c, const std::string& file, bool t_end_overridden) {
   const Fail fail{file};
   check_name(c.name, fail);
+  check_table_names(c, fail);
   check_counts(c, fail);
   check_probes(c, fail);
   check_impact_metric_names(c, fail);

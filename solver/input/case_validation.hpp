@@ -4,7 +4,9 @@
 //  - the counts the case implies, against io/limits.hpp, before anything is allocated or
 //    looped: output times, snapshots, polygon points, tables, probe arrays and rows;
 //  - a case `name` is a plain name (it becomes the folder runs/<name>): not empty, no '/',
-//    '\', "." or "..", no control character, at most 100 bytes;
+//    '\', "." or "..", no control character, at most 100 bytes; so is the name of every
+//    [[probe]], [[boundary]], [[solid]] and [[water]] table, which also may not hold ',' or '"'
+//    (a probe's name begins its probes.csv columns and names its files in the run folder);
 //  - snapshot times within t_end (beyond a t_end shortened on the command line they are
 //    skipped: `t_end_overridden`);
 //  - polygons whose edges do not cross each other, and solids at least as thick as

@@ -10,11 +10,22 @@
 namespace nappe {
 
 void throw_write_error(const std::string& path, int err) {
+  if (err == ELOOP)  // O_NOFOLLOW met a symbolic link
+    throw WriteError(fmt::format("{}: cannot write: it is a symbolic link; nappe writes no output through one (remove "
+                                 "it, or choose another --out)",
+                                 path),
+                     err);
   throw WriteError(fmt::format("{}: cannot write: {}", path, std::strerror(err)), err);
 }
 
 CheckedFile::CheckedFile(std::string path, Mode mode) : path_(std::move(path)) {
-  const int flags = O_WRONLY | O_CREAT | O_CLOEXEC | (mode == Mode::append ? O_APPEND : O_TRUNC);
+  int flags = O_WRONLY | O_CREAT | O_CLOEXEC | O_NOFOLLOW;
+  if (mode == Mode::append) flags |= O_APPEND;
+  else if (mode == Mode::truncate) flags |= O_TRUNC;
+  else {
+    flags |= O_EXCL;  // with the name removed first: a file of our own, whatever stood there
+    if (::unlink(path_.c_str()) != 0 && errno != ENOENT) throw_write_error(path_, errno);
+  }
   fd_ = ::open(path_.c_str(), flags, 0644);
   if (fd_ < 0) throw_write_error(path_, errno);
 }
@@ -34,6 +45,11 @@ void CheckedFile::drain() {
   buf_.clear();
 }
 
+void CheckedFile::sync() {
+  drain();
+  if (::fsync(fd_) != 0) throw_write_error(path_, errno);
+}
+
 void CheckedFile::close() {
   drain();
   const int fd = fd_;
@@ -44,7 +60,7 @@ void CheckedFile::close() {
 void write_file(const std::string& path, std::string_view text) {
   const std::string tmp = path + ".tmp";
   try {
-    CheckedFile f(tmp);
+    CheckedFile f(tmp, CheckedFile::Mode::fresh);
     f.write(text);
     f.close();
   } catch (const WriteError& e) {

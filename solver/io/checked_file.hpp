@@ -3,7 +3,11 @@
 // unwritable target throws WriteError naming the file and the reason, so that a run never
 // says "wrote ..." and exits 0 over a truncated or empty file. Every file nappe writes goes
 // through this (snapshots, probes.csv, summary.json, case.toml, the probes' own files,
-// study and FV files); restart.bin has its own atomic writer (run/checkpoint).
+// study and FV files, restart.bin's temporary file). No output follows a symbolic link planted
+// under its name (a run folder another user can write to must not make nappe overwrite or append
+// to a file elsewhere): a file written in place is opened with O_NOFOLLOW (a symlink there is
+// refused, WriteError), a temporary file is created new (any entry of its name removed first,
+// then O_CREAT | O_EXCL) and renamed over the target.
 #include <iterator>
 #include <sstream>
 #include <stdexcept>
@@ -24,7 +28,9 @@ struct WriteError : std::runtime_error {
 
 class CheckedFile {
  public:
-  enum class Mode { truncate, append };
+  // truncate, append: the file in place (a symlink there: WriteError); fresh: a new file (what
+  // stood under the name, a symlink included, is removed first), for temporary files.
+  enum class Mode { truncate, append, fresh };
   explicit CheckedFile(std::string path, Mode mode = Mode::truncate);
   ~CheckedFile();  // closes without checking: call close() to know that the file is whole
   CheckedFile(const CheckedFile&) = delete;
@@ -39,6 +45,7 @@ class CheckedFile {
     if (buf_.size() >= kChunk) drain();
   }
   void flush() { drain(); }  // to the operating system
+  void sync();               // flush, then fsync: on the disk (restart files)
   void close();              // flush, then close; throws when either fails
   const std::string& path() const { return path_; }
 

@@ -28,6 +28,9 @@ inline constexpr std::size_t kMaxPolygonPoints = 4096;
 // Estimated bytes a run writes (snapshots: ~150 bytes per particle each; probes.csv: 17
 // bytes per number): 64 GiB, and never more than the free space of the output folder.
 inline constexpr double kMaxOutputBytes = 64.0 * (1ull << 30);
+// Cells dx^2 of one [[boundary]] region (a buffer holds a particle per cell; the case checks
+// sample it at dx/2): the weir's inlet buffer is 700, its sink 1 600.
+inline constexpr double kMaxBoundaryCells = 1e7;
 // Runs of one study (the product of its axes' lengths) and of one critical-CFL bisection.
 inline constexpr double kMaxStudyRuns = 1000;
 inline constexpr int kMaxBisectionRuns = 100;
@@ -56,7 +59,9 @@ inline std::vector<std::string> limit_docs() {
       fmt::format("TOML nesting (dotted parts of a key, nested arrays/tables)   at most {}", kMaxTomlDepth),
       fmt::format("size of a case or study file                                 at most {} MiB",
                   kMaxTextFileBytes >> 20),
-      "particles: about 400 bytes each, at most 80 % of the machine's memory",
+      "particles (buffers and inflow included): about 400 bytes each, at most 80 % of the memory the process may "
+      "use (physical, RLIMIT_AS, cgroup)",
+      fmt::format("cells dx^2 of one [[boundary]] region                        at most {:g}", kMaxBoundaryCells),
   };
 }
 

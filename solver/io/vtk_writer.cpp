@@ -14,7 +14,7 @@ namespace nappe {
 void write_vtp(const std::string& path, const Particles& ps, double t) {
   const std::string tmp = path + ".tmp";
   try {
-    CheckedFile out(tmp);
+    CheckedFile out(tmp, CheckedFile::Mode::fresh);
     const std::size_t n = ps.size();
     out.print("<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
     out.print(

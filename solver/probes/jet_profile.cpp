@@ -50,6 +50,11 @@ class JetProfile final : public Probe {
     for (const auto& r : rows_) s.insert(s.end(), r.begin(), r.end());
     return s;
   }
+  std::string state_problem(const std::vector<double>& s, double t) const override {
+    for (std::size_t k = 0; k + 3 < s.size(); k += 4)
+      if (!recorded_by(s[k], t)) return fmt::format("a row at t = {} s", s[k]);
+    return "";
+  }
   void load_state(const std::vector<double>& s) override {
     rows_.clear();
     for (std::size_t k = 0; k + 3 < s.size(); k += 4) rows_.push_back({s[k], s[k + 1], s[k + 2], s[k + 3]});

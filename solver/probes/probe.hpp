@@ -2,6 +2,7 @@
 // Probes read particles and write numbers; they never change the state (docs/design.md).
 // Each probe has columns sampled at output times (probes.csv) and, at the end, metrics
 // (summary.json) and optionally files of its own.
+#include <cmath>
 #include <map>
 #include <memory>
 #include <string>
@@ -46,12 +47,23 @@ class Probe {
   // state keep the defaults.
   virtual std::vector<double> save_state() const { return {}; }
   virtual void load_state(const std::vector<double>& /*state*/) {}
+  // What is wrong with a restart file's state for this probe at time t ("" when nothing): the
+  // checks load_state() needs before it may read the state (counts, identities, flags) and the
+  // ranges it must keep (sample times in [0, t]). The run (run/) asks it before load_state(),
+  // then refuses a state that save_state() does not give back unchanged (a layout the probe
+  // does not write), so that a forged state never reaches a metric.
+  virtual std::string state_problem(const std::vector<double>& /*state*/, double /*t*/) const { return ""; }
 
  protected:
   TypedTable spec_;
 };
 
 std::unique_ptr<Probe> make_probe(const TypedTable& spec, const Case& c);
+
+// For state_problem(): a time a run at time t can have recorded: finite, in [0, t].
+inline bool recorded_by(double time, double t) { return std::isfinite(time) && time >= 0 && time <= t * (1 + 1e-12); }
+// A count or identity stored as a double: a whole number in [0, most].
+inline bool whole_in(double v, double most) { return v >= 0 && v <= most && v == std::floor(v); }
 
 // Each probe's own checks of its keys (its type's factory), when the case is read, so that
 // `nappe check` refuses what `nappe run` would; a factory's CaseError gets the file and the

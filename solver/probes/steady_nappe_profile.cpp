@@ -107,6 +107,14 @@ class SteadyNappeProfile final : public Probe {
     }
     return st;
   }
+  std::string state_problem(const std::vector<double>& st, double t) const override {
+    for (std::size_t k = 0; k + 3 <= st.size();) {
+      if (!recorded_by(st[k], t)) return fmt::format("a sample at t = {} s", st[k]);
+      if (!whole_in(st[k + 2], double(st.size() - k - 3) / 3)) return fmt::format("a sample of {} bins", st[k + 2]);
+      k += 3 + 3 * std::size_t(st[k + 2]);
+    }
+    return "";
+  }
   void load_state(const std::vector<double>& st) override {
     samples_.clear();
     for (std::size_t k = 0; k + 3 <= st.size();) {

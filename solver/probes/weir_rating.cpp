@@ -104,6 +104,12 @@ class WeirRating final : public Probe {
     for (const auto& x : samples_) s.insert(s.end(), {x.t, x.q, x.qv, x.h0, x.h0v, x.qr, x.vol, x.vout});
     return s;
   }
+  std::string state_problem(const std::vector<double>& s, double t) const override {
+    for (std::size_t k = 0; k + kFields <= s.size(); k += kFields)
+      if (!recorded_by(s[k], t) || (k > 0 && s[k] < s[k - kFields]))
+        return fmt::format("a sample at t = {} s (the samples' times rise, in [0, {}] s)", s[k], t);
+    return "";
+  }
   void load_state(const std::vector<double>& s) override {
     samples_.clear();
     for (std::size_t k = 0; k + kFields <= s.size(); k += kFields)

@@ -1,6 +1,7 @@
 #include "run/checkpoint.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -14,10 +15,12 @@
 
 #include <fmt/format.h>
 
+#include "geometry/scene.hpp"
 #include "input/case_file.hpp"
 #include "io/checked_file.hpp"
 #include "io/fnv1a.hpp"
 #include "io/input_file.hpp"
+#include "io/memory_limit.hpp"
 
 namespace nappe {
 
@@ -139,19 +142,20 @@ void write_checkpoint(const std::string& path, const Checkpoint& ck) {
   o.vec(ck.list_y);
   o.pod(fnv1a(o.buf.data(), o.buf.size()));
 
+  // A new temporary file (a symlink planted under its name is removed, not followed), on the
+  // disk before it is renamed over the old restart file.
   const std::string tmp = path + ".tmp";
-  FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f) throw_write_error(path, errno);
-  int err = 0;  // the first failure's errno (a full disk shows at the write or the flush)
-  const auto check = [&](bool ok) {
-    if (!ok && err == 0) err = errno ? errno : EIO;
-  };
-  check(std::fwrite(o.buf.data(), 1, o.buf.size(), f) == o.buf.size());
-  check(std::fflush(f) == 0);
-  check(::fsync(::fileno(f)) == 0);
-  check(std::fclose(f) == 0);
-  if (err == 0) check(std::rename(tmp.c_str(), path.c_str()) == 0);
-  if (err != 0) {
+  try {
+    CheckedFile f(tmp, CheckedFile::Mode::fresh);
+    f.write(o.buf);
+    f.sync();
+    f.close();
+  } catch (const WriteError& e) {
+    std::remove(tmp.c_str());
+    throw_write_error(path, e.err);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
     std::remove(tmp.c_str());
     throw_write_error(path, err);
   }
@@ -164,14 +168,20 @@ void write_checkpoint(const std::string& path, const Checkpoint& ck) {
   }
 }
 
-Checkpoint read_checkpoint(const std::string& path) {
+Checkpoint read_checkpoint(const std::string& path, std::uint64_t max_bytes) {
   if (not_a_regular_file(path) == "it does not exist")
     throw CaseError(
         fmt::format("{}: cannot open the restart file (was the run started with --checkpoint-every, "
                     "or interrupted?)",
                     path));
-  const double memory = double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
-  return parse_checkpoint(read_input_file(path, "restart file", std::uint64_t(0.5 * memory)), path);
+  const double memory = 0.5 * memory_limit().bytes;
+  return parse_checkpoint(read_input_file(path, "restart file", std::min<std::uint64_t>(max_bytes, memory)), path);
+}
+
+std::uint64_t restart_size_bound(const Case& c, std::size_t n_events, std::size_t n_probes) {
+  const double particles = 2 * estimate_particle_count(c) + 1000;  // the estimate is rough (walls, buffers)
+  const double bytes = double(256 << 20) + 128 * particles + 8.0 * 64 * double(n_events + 1) * double(n_probes + 1);
+  return bytes < 1.8e19 ? std::uint64_t(bytes) : UINT64_MAX;
 }
 
 Checkpoint parse_checkpoint(const std::string& buf, const std::string& path) {
@@ -216,7 +226,7 @@ Checkpoint load_for_resume(const Case& c, const std::string& dir, std::size_t n_
                            std::size_t n_boundaries) {
   const std::string path = restart_path(dir);
   try {
-    Checkpoint ck = read_checkpoint(path);
+    Checkpoint ck = read_checkpoint(path, restart_size_bound(c, n_events, n_probes));
     const auto fail = [&](const std::string& what) { throw CaseError(fmt::format("{}: {}", path, what)); };
     if (ck.case_fingerprint != case_fingerprint(c))
       fail(
@@ -230,16 +240,28 @@ Checkpoint load_for_resume(const Case& c, const std::string& dir, std::size_t n_
 }
 
 void cut_file(const Case& c, const std::string& path, std::uint64_t bytes) {
-  std::error_code ec;
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) throw CaseError(fmt::format("{}: --resume: {} is missing or unreadable", c.source_path, path));
-  if (size < bytes)
+  // Through a descriptor opened without following a symlink: a link planted as probes.csv
+  // would make the cut (and the appends after it) land in the file it points to.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0)
+    throw CaseError(fmt::format("{}: --resume: {} is missing, unreadable or a symbolic link ({})", c.source_path, path,
+                                std::strerror(errno)));
+  struct stat st {};
+  const bool stated = ::fstat(fd, &st) == 0;
+  const int err = !stated ? errno : !S_ISREG(st.st_mode) ? EINVAL : 0;
+  if (err == 0 && std::uint64_t(st.st_size) >= bytes && ::ftruncate(fd, off_t(bytes)) == 0) {
+    ::close(fd);
+    return;
+  }
+  const int cut_err = errno;
+  ::close(fd);
+  if (err != 0)
+    throw CaseError(fmt::format("{}: --resume: {} is not a regular file ({})", c.source_path, path, std::strerror(err)));
+  if (std::uint64_t(st.st_size) < bytes)
     throw CaseError(fmt::format("{}: --resume: {} holds {} bytes, fewer than the {} the restart file expects",
-                                c.source_path, path, size, bytes));
-  std::filesystem::resize_file(path, bytes, ec);
-  if (ec)
-    throw CaseError(
-        fmt::format("{}: --resume: cannot cut {} back to {} bytes: {}", c.source_path, path, bytes, ec.message()));
+                                c.source_path, path, std::uint64_t(st.st_size), bytes));
+  throw CaseError(fmt::format("{}: --resume: cannot cut {} back to {} bytes: {}", c.source_path, path, bytes,
+                              std::strerror(cut_err)));
 }
 
 }  // namespace nappe

@@ -57,9 +57,14 @@ std::string restart_path(const std::string& dir);
 // Writes `path` atomically; throws WriteError (io/checked_file) when it cannot.
 void write_checkpoint(const std::string& path, const Checkpoint& ck);
 
-// Reads `path`; throws CaseError naming the file when it is missing, truncated, corrupt or of
-// another format version.
-Checkpoint read_checkpoint(const std::string& path);
+// Reads `path`; throws CaseError naming the file when it is missing, truncated, corrupt, of
+// another format version, or larger than max_bytes (or half the memory the process may use:
+// io/memory_limit.hpp), refused by its size before it is read.
+Checkpoint read_checkpoint(const std::string& path, std::uint64_t max_bytes = UINT64_MAX);
+// The most bytes a restart file of this case can hold: 256 MiB (the probes' states), 128 bytes
+// per particle of twice the case's estimate (geometry/scene.hpp), 64 numbers per output event
+// and probe. A 3 GB file of garbage is refused at once, not read whole first.
+std::uint64_t restart_size_bound(const Case& c, std::size_t n_events, std::size_t n_probes);
 // The same from the file's bytes (`path` names it in messages; the restart fuzzer calls this).
 Checkpoint parse_checkpoint(const std::string& bytes, const std::string& path);
 

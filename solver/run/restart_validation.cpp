@@ -1,5 +1,6 @@
 #include "run/restart_validation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -36,9 +37,13 @@ void check_clock(const Checkpoint& ck, const Case& c, const std::vector<double>&
   if ((k.next_event > 0 && events[k.next_event - 1] > k.t * (1 + 1e-12)) ||
       (k.next_event < events.size() && events[k.next_event] <= k.t * (1 - 1e-12)))
     refuse(fmt::format("next output event {} does not follow t = {:g} s", k.next_event, k.t));
-  if (!(k.max_dev_seen >= 0 && std::isfinite(k.max_dev_seen)) || !(k.dt_max >= 0 && std::isfinite(k.dt_max)) ||
-      !(k.dt_min > 0))
-    refuse("non-finite or negative extremes (max density deviation, time steps)");
+  if (!(k.max_dev_seen >= 0 && k.max_dev_seen <= c.max_density_deviation) ||
+      !(k.dt_max >= 0 && std::isfinite(k.dt_max)) || !(k.dt_min > 0) || (k.step > 0 && !(k.dt_min <= k.dt_max)))
+    refuse(fmt::format("extremes no run reaches (max density deviation {} of at most guard.max_density_deviation = "
+                       "{}, time steps {} to {} s)",
+                       k.max_dev_seen, c.max_density_deviation, k.dt_min, k.dt_max));
+  if (k.evaluations < std::uint64_t(k.step))
+    refuse(fmt::format("{} right-hand sides in {} steps (each step takes one at least)", k.evaluations, k.step));
 }
 
 // Open boundaries (boundaries/) insert fluid particles with identities from the case's particle
@@ -48,19 +53,24 @@ void check_particles(const Checkpoint& ck, const Case& c, const Particles& initi
                      const Refuse& refuse) {
   const Particles& ps = ck.particles;
   const bool open = !c.boundaries.empty();
-  const std::uint64_t next_id = open ? ck.counters.flows.next_id : initial.size();
-  if (next_id < initial.size() || next_id > std::uint64_t(UINT32_MAX) + 1)
-    refuse(fmt::format("next particle id {} is below the case's {} particles", next_id, initial.size()));
+  // Identities are 32-bit: the next one must still be one (2^32 would wrap to 0, a duplicate).
+  const std::uint64_t next_id = ck.counters.flows.next_id;
+  if (next_id < initial.size() || next_id > std::uint64_t(UINT32_MAX) || (!open && next_id != initial.size()))
+    refuse(fmt::format("next particle id {} is not in [{}, {}] (the case's {} particles{})", next_id, initial.size(),
+                       open ? std::uint64_t(UINT32_MAX) : initial.size(), initial.size(),
+                       open ? ", then those its inlets insert" : "; it has no open boundary"));
   std::vector<std::int64_t> at(initial.size(), -1);  // initial index of each id
   for (std::size_t i = 0; i < initial.size(); ++i) at[initial.id[i]] = std::int64_t(i);
-  std::vector<std::uint8_t> seen(next_id, 0);
+  std::vector<std::uint32_t> ids(ps.id.begin(), ps.id.end());  // sorted, for duplicates: memory of the store's size
+  std::sort(ids.begin(), ids.end());
+  if (const auto dup = std::adjacent_find(ids.begin(), ids.end()); dup != ids.end())
+    refuse(fmt::format("particle id {} appears twice", *dup));
   std::size_t fluid = 0;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     const std::uint32_t id = ps.id[i];
     const bool inserted = open && id >= initial.size() && id < next_id;
     if (!inserted && (id >= at.size() || at[id] < 0))
       refuse(fmt::format("particle id {} is not one of the case's {} particles", id, initial.size()));
-    if (seen[id]++) refuse(fmt::format("particle id {} appears twice", id));
     if (ps.zone[i] > c.boundaries.size() || (ps.zone[i] != 0 && ps.kind[i] != Kind::fluid))
       refuse(fmt::format("particle {} is in zone {}; the case has {} open boundaries", id, ps.zone[i],
                          c.boundaries.size()));
@@ -98,6 +108,31 @@ void check_particles(const Checkpoint& ck, const Case& c, const Particles& initi
                        ck.counters.lost, ps.size() - fluid, fluid0, walls0));
 }
 
+// The mass ledger (boundaries/mass_ledger.hpp): finite, what left >= 0, nothing in or out of a
+// case without open boundaries, and the balance closed: the fluid of the domain (outside the
+// buffers) holds its initial mass + in - out - lost, to round-off (the run keeps it to 1e-12).
+void check_ledger(const Checkpoint& ck, const Case& c, const Particles& initial, const Refuse& refuse) {
+  const MassLedger& f = ck.counters.flows;
+  if (!std::isfinite(f.mass_in) || !(f.mass_out >= 0 && std::isfinite(f.mass_out)) ||
+      !(f.volume_out >= 0 && std::isfinite(f.volume_out)) || !(f.mass_lost >= 0 && std::isfinite(f.mass_lost)))
+    refuse(fmt::format("its mass ledger is not finite or has a negative outflow (in {}, out {}, volume out {}, lost {})",
+                       f.mass_in, f.mass_out, f.volume_out, f.mass_lost));
+  if (c.boundaries.empty() && (f.mass_in != 0 || f.mass_out != 0 || f.volume_out != 0))
+    refuse(fmt::format("its mass ledger books inflow or outflow (in {}, out {}) in a case without open boundaries",
+                       f.mass_in, f.mass_out));
+  double mass0 = 0, stored = 0;
+  for (std::size_t i = 0; i < initial.size(); ++i)
+    if (initial.kind[i] == Kind::fluid) mass0 += initial.m[i];
+  const Particles& ps = ck.particles;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    if (ps.kind[i] == Kind::fluid && ps.zone[i] == 0) stored += ps.m[i];
+  const double booked = mass0 + f.mass_in - f.mass_out - f.mass_lost;
+  if (!(std::abs(stored - booked) <= 1e-8 * (mass0 + std::abs(f.mass_in) + f.mass_out + f.mass_lost)))
+    refuse(fmt::format("its mass ledger does not close: the domain's fluid holds {:.10g} kg/m, the ledger books "
+                       "{:.10g} (initial {:.10g} + in {:.10g} - out {:.10g} - lost {:.10g})",
+                       stored, booked, mass0, f.mass_in, f.mass_out, f.mass_lost));
+}
+
 void check_outputs(const Checkpoint& ck, const std::string& dir, const Refuse& refuse) {
   for (std::size_t k = 0; k < ck.snapshots.size(); ++k) {
     const auto& [t, name] = ck.snapshots[k];
@@ -116,6 +151,17 @@ void check_outputs(const Checkpoint& ck, const std::string& dir, const Refuse& r
 }
 
 }  // namespace
+
+std::string steady_state_problem(const std::vector<double>& s, const SteadySpec& spec, double t) {
+  if (s.empty()) return "no verdict";
+  const double t_steady = s[0];
+  if (t_steady == -1) return "";
+  if (spec.metrics.empty() || !(t_steady >= spec.min_time && t_steady <= t * (1 + 1e-12)))
+    return fmt::format("steady at t = {} s; the case's [steady] allows -1 (not yet) or a time in [min_time = {} s, the "
+                       "restart's {} s]{}",
+                       t_steady, spec.min_time, t, spec.metrics.empty() ? " (and it watches no metric)" : "");
+  return "";
+}
 
 std::uint64_t file_prefix_hash(const std::string& path, std::uint64_t bytes) {
   std::ifstream in(path, std::ios::binary);
@@ -136,6 +182,7 @@ void validate_restart(const Checkpoint& ck, const Case& c, const Particles& init
   const Refuse refuse{c, restart_path(dir)};
   check_clock(ck, c, events, refuse);
   check_particles(ck, c, initial, scene, refuse);
+  check_ledger(ck, c, initial, refuse);
   check_outputs(ck, dir, refuse);
 }
 

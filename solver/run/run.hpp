@@ -54,6 +54,7 @@ class Run {
   static double next_multiple(double every, double time);
 
   void open_probes_csv(std::uint64_t resume_bytes);
+  void restore_states(const Checkpoint& ck);
   void resume(Checkpoint& ck);
   void start();
   void advance();

@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "exec/phase_clock.hpp"
+#include "run/fluid_loss.hpp"
 #include "run/restart_validation.hpp"
 #include "run/steady_state.hpp"
 #include "stability/outcome_monitor.hpp"
@@ -145,7 +146,11 @@ RunOutcome Run::finish() {
     // Open: the fluid's mass changes by what the boundaries book; what the scheme made or lost
     // beyond that is the balance's error (a closed system's mass_error means the same).
     r.metrics["mass_error"] = r.metrics["mass_balance_error"];
+    const std::string drained = drained_warning(mass0_, mass0_ + r.mass_balance["mass_stored"], k_.flows.mass_out);
+    if (!drained.empty()) r.warnings.push_back(drained);
   }
+  if (const std::string loss = fluid_loss_warning(long(k_.lost), n_fluid0_); !loss.empty())
+    r.warnings.insert(r.warnings.begin(), loss);
   if (!c_.steady.metrics.empty()) {
     r.steady = steady_->reached() ? 1 : 0;
     r.t_steady = steady_->t_steady();

@@ -8,10 +8,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <memory>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "exec/phase_clock.hpp"
+#include "model/case_error.hpp"
+#include "run/restart_validation.hpp"
 #include "run/steady_state.hpp"
 #include "stability/outcome_monitor.hpp"
 #include "walls/wall_model.hpp"
@@ -104,7 +109,43 @@ Run::Run(const Case& c, const RunOptions& opt)
   events_ = event_times(c, snapshots_);
 }
 
-// --resume: state, clock, counters, outputs so far and the probes' memory from the restart file.
+// --resume: the probes' and open boundaries' memory from the restart file (before any output is
+// touched), each refused unless it could be one the run wrote: the probe's (boundary's) own
+// check first (state_problem: what load_state needs, the ranges), then loaded and saved again,
+// bit for bit the same (a layout that save_state writes).
+void Run::restore_states(const Checkpoint& ck) {
+  const auto refuse = [&](const std::string& who, const std::string& what) {
+    throw CaseError(fmt::format("{}: --resume: {}: refused: the state of {}: {}", c_.source_path,
+                                restart_path(dir_.string()), who, what));
+  };
+  const auto same_bits = [](const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+  };
+  const double t = ck.counters.t;
+  for (std::size_t k = 0; k < probes_.size(); ++k) {
+    const std::vector<double>& s = ck.probe_states[k];
+    Probe& p = *probes_[k];
+    std::string why = &p == steady_ ? steady_state_problem(s, c_.steady, t) : p.state_problem(s, t);
+    if (why.empty()) {
+      p.load_state(s);
+      if (!same_bits(p.save_state(), s)) why = fmt::format("{} numbers in a layout this probe does not write", s.size());
+    }
+    if (!why.empty()) refuse(fmt::format("probe '{}'", p.name()), why);
+  }
+  for (std::size_t k = 0; k < boundaries_.size(); ++k) {
+    const std::vector<double>& s = ck.boundary_states[k];
+    OpenBoundary& b = *boundaries_[k];
+    std::string why = b.state_problem(s);
+    if (why.empty()) {
+      b.load_state(s);
+      if (!same_bits(b.save_state(), s)) why = fmt::format("{} numbers in a layout this boundary does not write", s.size());
+    }
+    if (!why.empty()) refuse(fmt::format("boundary '{}'", b.name()), why);
+  }
+}
+
+// --resume: state, clock, counters and outputs so far from the restart file (the probes' and
+// boundaries' memory: restore_states, before).
 void Run::resume(Checkpoint& ck) {
   ps_ = std::move(ck.particles);
   k_ = ck.counters;
@@ -113,8 +154,6 @@ void Run::resume(Checkpoint& ck) {
     grid_.rebuild(ps_, cell_, std::move(ck.list_x), std::move(ck.list_y));
   else grid_.invalidate();
   vtk_.restore(ck.snapshots);
-  for (std::size_t k = 0; k < probes_.size(); ++k) probes_[k]->load_state(ck.probe_states[k]);
-  for (std::size_t k = 0; k < boundaries_.size(); ++k) boundaries_[k]->load_state(ck.boundary_states[k]);
   if (!grid_.valid_for(ps_)) rebuild_neighbours_after_insert_or_remove();
 }
 

@@ -12,7 +12,6 @@
 #include "input/case_file.hpp"
 #include "integrators/integrator.hpp"
 #include "io/checked_file.hpp"
-#include "run/fluid_loss.hpp"
 #include "version.hpp"
 #include "walls/wall_model.hpp"
 
@@ -134,8 +133,7 @@ void write_summary(const Case& c, const std::string& dir, const RunOutcome& r, c
     j["metrics"][key] = std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
   j["checks"] = checks;
   j["outcome"] = r.outcome;
-  const std::string loss = fluid_loss_warning(long(k.lost), r.n_fluid0);  // most of the fluid left the domain
-  j["warnings"] = loss.empty() ? nlohmann::json::array() : nlohmann::json::array({loss});
+  j["warnings"] = r.warnings;  // most of the fluid left the domain, or was taken out (run/fluid_loss.hpp)
   if (!r.mass_balance.empty()) j["mass_balance"] = r.mass_balance;
   if (r.steady >= 0) {
     j["steady"] = r.steady == 1;
@@ -151,8 +149,7 @@ void print_table(const Case& c, const std::string& dir, const RunOutcome& r, con
               c.name.c_str(), std::string(name_of(r.status)).c_str(), r.counters.t, long(r.counters.step),
               r.wall_seconds, r.threads, r.n_fluid0, r.n_wall);
   if (!r.diagnosis.empty()) std::printf("  diagnosis: %s\n", r.diagnosis.c_str());
-  const std::string loss = fluid_loss_warning(long(r.counters.lost), r.n_fluid0);
-  if (!loss.empty()) std::printf("  WARNING: %s\n", loss.c_str());
+  for (const auto& w : r.warnings) std::printf("  WARNING: %s\n", w.c_str());
   for (const auto& [k, v] : r.metrics) std::printf("  %-28s %.6g\n", k.c_str(), v);
   for (const auto& ck : checks)
     std::printf(
@@ -164,7 +161,7 @@ void print_table(const Case& c, const std::string& dir, const RunOutcome& r, con
   std::fflush(stdout);
   if (r.status == RunStatus::blew_up)
     std::fprintf(stderr, "nappe: error: %s: the run blew up: %s\n", c.source_path.c_str(), r.diagnosis.c_str());
-  if (!loss.empty()) std::fprintf(stderr, "nappe: warning: %s: %s\n", c.source_path.c_str(), loss.c_str());
+  for (const auto& w : r.warnings) std::fprintf(stderr, "nappe: warning: %s: %s\n", c.source_path.c_str(), w.c_str());
 }
 
 }  // namespace nappe

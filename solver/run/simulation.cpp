@@ -18,6 +18,7 @@
 
 #include "exec/phase_clock.hpp"
 #include "exec/thread_team.hpp"
+#include "model/case_error.hpp"
 #include "run/guard.hpp"
 #include "run/restart_validation.hpp"
 #include "run/run.hpp"
@@ -328,7 +329,10 @@ int Run::execute() {
   Checkpoint resumed = opt_.resume
                            ? load_for_resume(c_, dir_.string(), events_.size(), probes_.size(), boundaries_.size())
                            : Checkpoint{};
-  if (opt_.resume) validate_restart(resumed, c_, ps_, scene_, events_, dir_.string());  // a forged file is refused
+  if (opt_.resume) {  // a forged file is refused
+    validate_restart(resumed, c_, ps_, scene_, events_, dir_.string());
+    restore_states(resumed);
+  }
   open_probes_csv(resumed.csv_bytes);
   if (opt_.resume) resume(resumed);
   const StopSignals stop_signals;
@@ -343,6 +347,11 @@ int Run::execute() {
   return opt_.strict && !all_pass ? kChecksFailed : kOk;
 }
 
-int run_case(const Case& c, const RunOptions& opt) { return Run(c, opt).execute(); }
+int run_case(const Case& c, const RunOptions& opt) {
+  try {
+    check_run_environment(opt.threads);  // before the run folder is touched
+  } catch (const CaseError& e) { throw CaseError(fmt::format("{}: {}", c.source_path, e.what())); }
+  return Run(c, opt).execute();
+}
 
 }  // namespace nappe

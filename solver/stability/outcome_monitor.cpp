@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include <fmt/format.h>
 
 #include "stability/energy_growth.hpp"
 #include "stability/pairing.hpp"
@@ -14,6 +17,7 @@ OutcomeMonitor::OutcomeMonitor(const Case& c) : Probe(TypedTable{"outcome", "out
   e_ref_ = 0.5 * u * u;
   p_ref_ = c.rho0 * e_ref_;
   dx_ = c.dx;
+  solids_ = c.solids.size();
   closed_ = c.boundaries.empty();
 }
 
@@ -134,6 +138,27 @@ std::vector<double> OutcomeMonitor::save_state() const {
   const std::vector<double> leaks = leaks_.save();
   s.insert(s.end(), leaks.begin(), leaks.end());
   return s;
+}
+
+std::string OutcomeMonitor::state_problem(const std::vector<double>& s, double t) const {
+  constexpr std::size_t head = 5, per = 6;
+  if (s.size() < head + per * seen_.size() || (s.size() - head - per * seen_.size()) % 4 != 0)
+    return fmt::format("{} numbers, not {} and 4 per leak entry", s.size(), head + per * seen_.size());
+  if (!whole_in(s[0], 1)) return fmt::format("the energy flag is {}", s[0]);
+  for (std::size_t k = 0; k < seen_.size(); ++k) {
+    const double* x = &s[head + per * k];
+    const std::string_view what = name_of(static_cast<Outcome>(k));
+    if (!whole_in(x[0], 1) || !whole_in(x[5], double(UINT32_MAX)))
+      return fmt::format("the sighting of '{}' has flag {} and particle {}", what, x[0], x[5]);
+    if (x[0] != 0 && (k == index(Outcome::stable) || k == index(Outcome::blew_up) || !recorded_by(x[1], t)))
+      return fmt::format("a sighting of '{}' at t = {} s (a restart file is written at t = {} s, before any blow-up)",
+                         what, x[1], t);
+  }
+  for (std::size_t k = head + per * seen_.size(); k + 3 < s.size(); k += 4)
+    if (!whole_in(s[k], double(UINT32_MAX)) || !whole_in(s[k + 1], double(solids_) - 1) || !std::isfinite(s[k + 2]) ||
+        !std::isfinite(s[k + 3]))
+      return fmt::format("a leak-tracker entry (particle {}, solid {})", s[k], s[k + 1]);
+  return "";
 }
 
 void OutcomeMonitor::load_state(const std::vector<double>& s) {

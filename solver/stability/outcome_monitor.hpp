@@ -29,6 +29,9 @@ class OutcomeMonitor final : public Probe {
   void finish(const ProbeContext& ctx, Metrics& m) override;
   std::vector<double> save_state() const override;
   void load_state(const std::vector<double>& s) override;
+  // Flags 0 or 1, sightings at times in [0, t] (none of a blow-up: a run that blew up writes no
+  // restart file), whole particle ids, the leak tracker's entries of whole ids and solids.
+  std::string state_problem(const std::vector<double>& s, double t) const override;
 
   // Fluid particles with keep[i] == 0 are leaving the domain at time t.
   void note_lost(const Particles& ps, const std::vector<std::uint8_t>& keep, double t);
@@ -50,6 +53,7 @@ class OutcomeMonitor final : public Probe {
   // takes the fallen water out), so energy_growth says nothing about the scheme: not watched.
   bool closed_ = true;
   double p_ref_ = 1, e_ref_ = 1, dx_ = 1;
+  std::size_t solids_ = 0;  // the case's solids (the leak tracker's entries name one)
   std::array<Sighting, 8> seen_{};  // by Outcome (stable unused)
   bool have_e0_ = false;
   double e0_ = 0;
