@@ -152,7 +152,10 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv) {
 // The case of `run` or `check`: resolved (resolve_case), read with the overrides (--set, then
 // --dx and --t-end), and refused at an absurd size before anything is allocated: about 400
 // bytes per particle (open boundaries' buffers and inflow included), against the memory this
-// process may use (io/memory_limit.hpp: physical memory, RLIMIT_AS, the cgroup's limit).
+// process may use (io/memory_limit.hpp: physical memory, RLIMIT_AS, the cgroup's limit); 900
+// bytes of address space under RLIMIT_AS, which counts the neighbour lists' reserved and
+// untouched memory too (measured: the tank at dx = 1.2 mm, 3.2e5 particles, 460 bytes
+// resident each; it runs under ulimit -v 400 MB, not under 300 MB).
 Case load_sized_case(const CaseOptions& o) {
   std::vector<std::string> overrides = o.sets;
   if (o.dx > 0) overrides.push_back(fmt::format("discretisation.dx={:.17g}", o.dx));
@@ -161,11 +164,12 @@ Case load_sized_case(const CaseOptions& o) {
   Case c = load_case(path, overrides);
   const double n_est = estimate_particle_count(c);
   const MemoryLimit mem = memory_limit();
-  if (!(n_est * 400.0 <= 0.8 * mem.bytes))
+  const double per_particle = mem.address_space ? 900.0 : 400.0;
+  if (!(n_est * per_particle <= 0.8 * mem.bytes))
     throw CaseError(
         fmt::format("{}: key 'discretisation.dx': dx = {:g} m needs about {:.3g} particles ({:.3g} GiB, open "
                     "boundaries' buffers and inflow included); this process may use {:.3g} GiB ({}): use a larger dx",
-                    path, c.dx, n_est, n_est * 400.0 / (1 << 30), mem.bytes / (1 << 30), mem.source));
+                    path, c.dx, n_est, n_est * per_particle / (1 << 30), mem.bytes / (1 << 30), mem.source));
   return c;
 }
 

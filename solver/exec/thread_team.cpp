@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <exception>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
@@ -89,6 +90,12 @@ class Team {
     in_team_call = false;
     const auto all_done = [&] { return done_.load(std::memory_order_acquire) == chunks; };
     wait_on(done_, all_done, may_spin_.load(std::memory_order_relaxed));
+    if (failed_.load(std::memory_order_acquire)) {  // every chunk has returned: fn is no longer in use
+      std::exception_ptr e;
+      std::swap(e, error_);
+      failed_.store(false, std::memory_order_relaxed);
+      std::rethrow_exception(e);
+    }
   }
 
  private:
@@ -105,7 +112,13 @@ class Team {
       if (!ticket_.compare_exchange_weak(t, t + (std::uint64_t{1} << 16), std::memory_order_acq_rel,
                                          std::memory_order_acquire))
         continue;
-      call_(fn_, next_of(t));
+      try {
+        call_(fn_, next_of(t));
+      } catch (...) {  // kept for the caller (run), the first one
+        const std::lock_guard<std::mutex> lock(error_mutex_);
+        if (!error_) error_ = std::current_exception();
+        failed_.store(true, std::memory_order_release);
+      }
       if (done_.fetch_add(1, std::memory_order_acq_rel) + 1 == chunks_of(t)) done_.notify_one();
       t = ticket_.load(std::memory_order_acquire);
     }
@@ -129,6 +142,9 @@ class Team {
   std::atomic<std::uint32_t> done_{0};  // chunks of the current loop that have returned
   std::atomic<bool> stop_{false};
   std::atomic<bool> may_spin_{true};  // the team's threads fit on the cores
+  std::atomic<bool> failed_{false};   // a chunk of the current loop threw: error_ holds the first exception
+  std::mutex error_mutex_;
+  std::exception_ptr error_;
   const int cores_ = usable_cores();
   std::uint32_t generation_ = 0;  // the caller's count of loops
   // The current loop: written before its ticket is published, read by whoever takes a chunk of it.

@@ -34,8 +34,10 @@ inline constexpr std::size_t kTeamChunkMin = 2048;
 inline constexpr std::size_t kChunksPerThread = 4;
 
 // fn(c) for c = 0 .. chunks - 1, each once, on the team's threads (the caller among them);
-// returns when every call has returned. fn must not throw. Inside a chunk, a loop runs on the
-// calling thread.
+// returns when every call has returned. A call that throws (std::bad_alloc under a memory
+// limit) does not end the loop early: the others still run, and once every call has returned
+// the first exception is thrown on the caller (never while a worker still uses fn). Inside a
+// chunk, a loop runs on the calling thread.
 void team_chunks_erased(std::size_t chunks, void (*call)(void*, std::size_t), void* fn);
 
 template <class Fn> void team_chunks(std::size_t chunks, Fn&& fn) {

@@ -59,7 +59,7 @@ MemoryLimit memory_limit() {
   MemoryLimit m{double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE)), "physical memory"};
   rlimit as{};
   if (getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY && double(as.rlim_cur) < m.bytes)
-    m = {double(as.rlim_cur), "the address-space limit RLIMIT_AS (ulimit -v)"};
+    m = {double(as.rlim_cur), "the address-space limit RLIMIT_AS (ulimit -v)", true};
   cgroup_limits(m);
   return m;
 }

@@ -10,7 +10,8 @@ namespace nappe {
 
 struct MemoryLimit {
   double bytes = 0;
-  std::string source;  // which limit binds: "physical memory", "RLIMIT_AS (ulimit -v)", "cgroup memory.max ..."
+  std::string source;          // which limit binds: "physical memory", "RLIMIT_AS (ulimit -v)", "cgroup memory.max ..."
+  bool address_space = false;  // RLIMIT_AS binds: it counts memory reserved and not yet touched too
 };
 
 MemoryLimit memory_limit();

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <new>
 #include <string>
 
 #include <fmt/format.h>
@@ -351,7 +352,13 @@ int run_case(const Case& c, const RunOptions& opt) {
   try {
     check_run_environment(opt.threads);  // before the run folder is touched
   } catch (const CaseError& e) { throw CaseError(fmt::format("{}: {}", c.source_path, e.what())); }
-  return Run(c, opt).execute();
+  try {
+    return Run(c, opt).execute();
+  } catch (const std::bad_alloc&) {  // past the up-front estimate (app/main.cpp): bad input, not a bug
+    throw CaseError(fmt::format("{}: key 'discretisation.dx': out of memory at dx = {:g} m: the run needs more than "
+                                "this process may use; use a larger dx or raise the limit",
+                                c.source_path, c.dx));
+  }
 }
 
 }  // namespace nappe

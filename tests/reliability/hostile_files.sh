@@ -67,17 +67,39 @@ wait "$holder" 2>/dev/null || true
 expect_rc 0 timeout 60 "$nappe" run "$tank" --quiet --out "$out/locked"
 echo "locked output folder: refused; unlocked: runs"
 
-# A full disk: each kind of output behind /dev/full (writes fail with ENOSPC): probes.csv
-# (written in place), a snapshot, summary.json and restart.bin (each written to NAME.tmp,
-# then renamed).
+# A symbolic link planted under each name an output is written to (another user's write into
+# a shared run folder): never followed. probes.csv (written in place) is refused, exit code 6;
+# a temporary file (NAME.tmp, then renamed: a snapshot, summary.json, restart.bin) is replaced
+# by a file of the run's own. The file the link points to is never written.
+echo "the user's file" >"$out/victim"
+cp "$out/victim" "$out/victim.orig"
 for name in probes.csv snapshot_0000.vtp.tmp summary.json.tmp restart.bin.tmp; do
-  dir="$out/full_${name%%.*}"
+  dir="$out/link_${name%%.*}"
   mkdir -p "$dir"
-  ln -s /dev/full "$dir/$name"
-  refused 6 "${name%.tmp}: cannot write: No space left on device" "$nappe" run "$tank" --quiet --out "$dir" --checkpoint-every 0.005
-  ! grep -q "wrote $dir" "$out/last.log" || fail "'wrote' after a failed write of $name"
+  ln -s "$out/victim" "$dir/$name"
+  if [ "$name" = probes.csv ]; then
+    refused 6 "probes\.csv: cannot write: it is a symbolic link" "$nappe" run "$tank" --quiet --out "$dir" --checkpoint-every 0.005
+  else
+    expect_rc 0 timeout 60 "$nappe" run "$tank" --quiet --out "$dir" --checkpoint-every 0.005
+    [ ! -L "$dir/$name" ] || fail "the link $name is still there"
+  fi
+  same "$out/victim" "$out/victim.orig"
 done
-echo "full disk (/dev/full): each output refused with exit code 6"
+# ... and a resume whose probes.csv became a link (the cut and the appends would land in it).
+NAPPE_STOP_AFTER_STEPS=3 expect_rc 5 timeout 60 "$nappe" run "$tank" --quiet --out "$out/link_resume" --checkpoint-every 0.005
+cp "$out/link_resume/probes.csv" "$out/victim"
+cp "$out/victim" "$out/victim.orig"
+ln -sf "$out/victim" "$out/link_resume/probes.csv"
+refused 2 "--resume: .*probes\.csv (is missing, unreadable or a symbolic link|.*)" "$nappe" run "$tank" --quiet --out "$out/link_resume" --resume
+same "$out/victim" "$out/victim.orig"
+echo "planted symlinks: never followed (probes.csv refused, temporary files replaced, the target untouched)"
+
+# A full disk for each output: a file-size limit (ulimit -f, 8 KiB) makes the writes fail
+# (EFBIG; SIGXFSZ is caught, so the run is not killed by it): exit code 6 naming the file.
+for every in 0 0.005; do
+  refused 6 ": cannot write: File too large" bash -c 'ulimit -f 8; exec "$@"' - "$nappe" run "$tank" --quiet --out "$out/fsize_$every" --checkpoint-every "$every"
+done
+echo "file-size limit: exit code 6, never killed by SIGXFSZ"
 
 # A real small file system where mount works (root): the estimated output does not fit in
 # its free space, and the run is refused before it writes anything.

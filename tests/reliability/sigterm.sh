@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# SIGTERM (and SIGINT) stop a run cleanly: the current step ends, restart.bin is written,
+# SIGTERM (and SIGINT, SIGHUP, SIGXFSZ) stop a run cleanly: the current step ends, restart.bin is written,
 # the exit code is 5; --resume then ends bit for bit where the uninterrupted run ends.
 # (restart.sh tests the same path deterministically; this one sends real signals, after
 # 0.3 s, so it exits with 77, "skipped", on a machine fast enough to finish first.)
 source "$(dirname "$0")/common.sh" "$@"
 case_file="$here/small_dam_break.toml"
 run() { "$nappe" run "$case_file" --quiet --threads 2 --t-end 0.3 --checkpoint-every 10 "$@"; }
-for sig in TERM INT; do
+for sig in TERM INT HUP XFSZ; do
   dir="$out/$sig"
   rc=0
   # setsid: a job of its own, so that SIGINT is not ignored as in a non-interactive background job.
@@ -24,7 +24,7 @@ for sig in TERM INT; do
   expect_rc 0 run --out "$dir" --resume
 done
 expect_rc 0 run --out "$out/ref"
-for sig in TERM INT; do
+for sig in TERM INT HUP XFSZ; do
   same "$out/ref/restart.bin" "$out/$sig/restart.bin"
   same "$out/ref/probes.csv" "$out/$sig/probes.csv"
 done

@@ -10,3 +10,11 @@ foreach(_nrel_test blow_up restart sigterm determinism hostile_files forged_rest
   set_tests_properties(reliability.${_nrel_test} PROPERTIES LABELS "fast;reliability" TIMEOUT 300
                        SKIP_RETURN_CODE 77 ENVIRONMENT "OMP_WAIT_POLICY=passive")
 endforeach()
+# The solver's side of issue 28: the restart's states beyond the particles, the run's environment.
+foreach(_nrel_test forged_states run_environment)
+  add_test(NAME reliability.${_nrel_test}
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/${_nrel_test}.sh $<TARGET_FILE:nappe>
+                   ${CMAKE_BINARY_DIR}/runs-ctest/reliability/${_nrel_test})
+  set_tests_properties(reliability.${_nrel_test} PROPERTIES LABELS "fast;reliability" TIMEOUT 300
+                       SKIP_RETURN_CODE 77 ENVIRONMENT "OMP_WAIT_POLICY=passive")
+endforeach()

@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <atomic>
+#include <new>
 #include <numeric>
 #include <vector>
 
@@ -41,6 +42,28 @@ TEST(ThreadTeam, EveryChunkRunsOnce) {
   std::vector<std::atomic<int>> runs(37);
   for (int k = 0; k < 2000; ++k) team_chunks(runs.size(), [&](std::size_t c) { runs[c]++; });
   for (const auto& r : runs) EXPECT_EQ(r.load(), 2000);
+}
+
+// A chunk that throws (std::bad_alloc under a memory limit): the other chunks still run, the
+// exception reaches the caller once every chunk has returned (it used to leave the workers in a
+// loop whose function had gone: a segfault under ulimit -v), and the team serves the next loop.
+TEST(ThreadTeam, AChunksExceptionReachesTheCallerAfterEveryChunk) {
+  for (int t : {2, 3}) {
+    const Threads threads(t);
+    for (std::size_t bad : {std::size_t{0}, std::size_t{5}, std::size_t{36}}) {
+      std::vector<std::atomic<int>> runs(37);
+      EXPECT_THROW(team_chunks(runs.size(),
+                               [&](std::size_t c) {
+                                 runs[c]++;
+                                 if (c == bad) throw std::bad_alloc();
+                               }),
+                   std::bad_alloc);
+      for (const auto& r : runs) EXPECT_EQ(r.load(), 1);
+      std::atomic<int> after{0};
+      team_chunks(runs.size(), [&](std::size_t) { after++; });
+      EXPECT_EQ(after.load(), 37);
+    }
+  }
 }
 
 TEST(ThreadTeam, ChunksDependOnTheLoopNotOnWhoTakesThem) {
