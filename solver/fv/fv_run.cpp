@@ -230,9 +230,31 @@ void print_fv_table(const Case& c, const RunInfo& info, int np, const std::map<s
   std::printf("  wrote %s\n", out.c_str());
 }
 
+// What OpenFOAM cannot take, refused before anything is written (CaseError): a path with a
+// space, a quote or a control character (its fileName::valid: blockMesh stops at "invalid
+// fileName"), more ranks than the mesh has columns (decomposeParDict cuts it in slices along x:
+// foam_case.cpp).
+void check_foam_inputs(const Case& c, const FvOptions& opt, const Grid& g, const fs::path& foam) {
+  for (unsigned char ch : foam.string())
+    if (std::isspace(ch) || ch == '"' || ch == '\'' || ch < 0x20 || ch == 0x7f)
+      throw CaseError(fmt::format("{}: output folder '{}': OpenFOAM takes no space, quote or control character in a "
+                                  "path (blockMesh: invalid fileName); choose another --out",
+                                  c.source_path, opt.out_dir));
+  if (opt.np > g.nx)
+    throw CaseError(fmt::format("{}: --np {}: the FV mesh is cut in slices along x, and it is {} columns (dx = {} m) "
+                                "wide: at most {} ranks",
+                                c.source_path, opt.np, g.nx, g.dx, g.nx));
+}
+
 }  // namespace
 
 int run_fv(const Case& c, const FvOptions& opt) {
+  const Grid g = make_grid(c, c.dx, opt.top);  // refuses more than limits::kMaxFvCells
+  if (g.fluid_cells() < 4 || (std::isfinite(opt.top) && opt.top < g.y0 + 2 * c.dx))
+    throw CaseError(fmt::format("{}: the FV mesh (top at {} m) holds {} cells: raise --top or use a smaller dx",
+                                c.source_path, g.y1(), g.fluid_cells()));
+  const fs::path out = fs::absolute(opt.out_dir), foam = out / "openfoam";
+  check_foam_inputs(c, opt, g, foam);
   const auto env = find_openfoam();
   if (!env) {
     std::fprintf(stderr, "nappe: error: fv: %s\n", openfoam_install_hint().c_str());
@@ -240,11 +262,6 @@ int run_fv(const Case& c, const FvOptions& opt) {
   }
   const auto t_start = std::chrono::steady_clock::now();
   const double cpu0 = children_cpu_seconds();
-  const Grid g = make_grid(c, c.dx, opt.top);  // refuses more than limits::kMaxFvCells
-  if (g.fluid_cells() < 4 || (std::isfinite(opt.top) && opt.top < g.y0 + 2 * c.dx))
-    throw CaseError(fmt::format("{}: the FV mesh (top at {} m) holds {} cells: raise --top or use a smaller dx",
-                                c.source_path, g.y1(), g.fluid_cells()));
-  const fs::path out = fs::absolute(opt.out_dir), foam = out / "openfoam";
   const OutputLock lock = prepare_output_folder(c, out.string(), false);  // not the case's folder, ours alone
   fs::remove_all(foam);
   fs::create_directories(foam);

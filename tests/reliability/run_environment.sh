@@ -51,4 +51,10 @@ w = json.load(open(sys.argv[1]))["warnings"]
 assert len(w) == 1 and "took the water out" in w[0], w
 PY
 echo "a sink over all the water: warned"
+# nappe fv: more MPI ranks than the mesh has columns (it is cut in slices along x): refused before
+# anything is written (it failed in decomposePar); with or without OpenFOAM installed.
+refused "valid_tank\.toml: --np 1000: the FV mesh is cut in slices along x, and it is [0-9]+ columns" \
+  "$nappe" fv "$tank" --np 1000 --out "$out/fv_np" --mesh-only --quiet
+[ ! -e "$out/fv_np" ] || fail "the refused fv run made its folder"
+echo "nappe fv --np beyond the mesh: refused"
 echo "PASS"
