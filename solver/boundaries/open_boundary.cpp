@@ -114,20 +114,23 @@ void check_inlet(const Case& c, std::size_t k, const Rect& r) {
     return std::abs(n - std::round(n)) <= 1e-6 * std::max(1.0, std::abs(n));
   };
   if (!on_lattice(r.x1, c.lattice_origin[0]) || !on_lattice(r.y0, c.lattice_origin[1]))
-    fail("rect", fmt::format("its inlet line x1 = {} m and bed y0 = {} m must lie on the particle lattice (multiples of "
-                             "dx = {} m from discretisation.lattice_origin = [{}, {}])",
-                             r.x1, r.y0, c.dx, c.lattice_origin[0], c.lattice_origin[1]));
+    fail("rect",
+         fmt::format("its inlet line x1 = {} m and bed y0 = {} m must lie on the particle lattice (multiples of "
+                     "dx = {} m from discretisation.lattice_origin = [{}, {}])",
+                     r.x1, r.y0, c.dx, c.lattice_origin[0], c.lattice_origin[1]));
   for (double x = r.x0 + 0.25 * c.dx; x < r.x1; x += 0.5 * c.dx) {
     bool bed = false;
     for (const auto& s : c.solids) bed = bed || s.shape.contains(x, r.y0 - 0.25 * c.dx);
     if (!bed)
-      fail("rect", fmt::format("no solid under the buffer's bed y0 = {} m at x = {:.4g} m: the buffer must stand on the "
-                               "channel's floor (a [[solid]] whose top is y0)",
-                               r.y0, x));
+      fail("rect",
+           fmt::format("no solid under the buffer's bed y0 = {} m at x = {:.4g} m: the buffer must stand on the "
+                       "channel's floor (a [[solid]] whose top is y0)",
+                       r.y0, x));
   }
   if (b.get_str("mode") == "level" && b.params.count("q"))
-    fail("q", "is not read in mode = \"level\" (the level is prescribed, the velocity follows the fluid): remove q, or "
-              "use mode = \"discharge\"");
+    fail("q",
+         "is not read in mode = \"level\" (the level is prescribed, the velocity follows the fluid): remove q, or "
+         "use mode = \"discharge\"");
 }
 
 // The regions together: no two [[boundary]] regions overlap (a particle would belong to two),

@@ -237,13 +237,15 @@ void print_fv_table(const Case& c, const RunInfo& info, int np, const std::map<s
 void check_foam_inputs(const Case& c, const FvOptions& opt, const Grid& g, const fs::path& foam) {
   for (unsigned char ch : foam.string())
     if (std::isspace(ch) || ch == '"' || ch == '\'' || ch < 0x20 || ch == 0x7f)
-      throw CaseError(fmt::format("{}: output folder '{}': OpenFOAM takes no space, quote or control character in a "
-                                  "path (blockMesh: invalid fileName); choose another --out",
-                                  c.source_path, opt.out_dir));
+      throw CaseError(
+          fmt::format("{}: output folder '{}': OpenFOAM takes no space, quote or control character in a "
+                      "path (blockMesh: invalid fileName); choose another --out",
+                      c.source_path, opt.out_dir));
   if (opt.np > g.nx)
-    throw CaseError(fmt::format("{}: --np {}: the FV mesh is cut in slices along x, and it is {} columns (dx = {} m) "
-                                "wide: at most {} ranks",
-                                c.source_path, opt.np, g.nx, g.dx, g.nx));
+    throw CaseError(
+        fmt::format("{}: --np {}: the FV mesh is cut in slices along x, and it is {} columns (dx = {} m) "
+                    "wide: at most {} ranks",
+                    c.source_path, opt.np, g.nx, g.dx, g.nx));
 }
 
 }  // namespace

@@ -198,7 +198,8 @@ double open_boundary_particles(const Case& c, double water_area) {
     if (type_of(b).role == BoundaryRole::inlet)
       inflow += b.get_str("mode") == "level" ? kInf : std::abs(b.get("q")) * c.t_end;
   }
-  const double box = c.domain_auto ? 1.44 * (X1 - X0) * (Y1 - Y0) : (c.domain[2] - c.domain[0]) * (c.domain[3] - c.domain[1]);
+  const double box =
+      c.domain_auto ? 1.44 * (X1 - X0) * (Y1 - Y0) : (c.domain[2] - c.domain[0]) * (c.domain[3] - c.domain[1]);
   const double domain_fluid = std::min(water_area + inflow, std::max(box, water_area));
   return (buffers + domain_fluid - water_area) / (c.dx * c.dx);
 }

@@ -59,8 +59,8 @@ inline std::vector<std::string> limit_docs() {
       fmt::format("TOML nesting (dotted parts of a key, nested arrays/tables)   at most {}", kMaxTomlDepth),
       fmt::format("size of a case or study file                                 at most {} MiB",
                   kMaxTextFileBytes >> 20),
-      "particles (buffers and inflow included): about 400 bytes each, at most 80 % of the memory the process may "
-      "use (physical, RLIMIT_AS, cgroup)",
+      std::string("particles (buffers and inflow included): about 400 bytes each (900 of address space), at most "
+                  "80 % of the memory the process may use (physical, RLIMIT_AS, cgroup)"),
       fmt::format("cells dx^2 of one [[boundary]] region                        at most {:g}", kMaxBoundaryCells),
   };
 }

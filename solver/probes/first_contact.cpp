@@ -71,7 +71,8 @@ class FirstContact final : public Probe {
   }
   std::vector<double> save_state() const override { return {t_, x_}; }
   std::string state_problem(const std::vector<double>& s, double t) const override {
-    if (!s.empty() && !std::isnan(s[0]) && !recorded_by(s[0], t)) return fmt::format("a first contact at t = {} s", s[0]);
+    if (!s.empty() && !std::isnan(s[0]) && !recorded_by(s[0], t))
+      return fmt::format("a first contact at t = {} s", s[0]);
     return "";
   }
   void load_state(const std::vector<double>& s) override {

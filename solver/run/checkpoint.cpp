@@ -256,7 +256,8 @@ void cut_file(const Case& c, const std::string& path, std::uint64_t bytes) {
   const int cut_err = errno;
   ::close(fd);
   if (err != 0)
-    throw CaseError(fmt::format("{}: --resume: {} is not a regular file ({})", c.source_path, path, std::strerror(err)));
+    throw CaseError(
+        fmt::format("{}: --resume: {} is not a regular file ({})", c.source_path, path, std::strerror(err)));
   if (std::uint64_t(st.st_size) < bytes)
     throw CaseError(fmt::format("{}: --resume: {} holds {} bytes, fewer than the {} the restart file expects",
                                 c.source_path, path, std::uint64_t(st.st_size), bytes));

@@ -26,10 +26,11 @@ inline std::string fluid_loss_warning(long lost, std::size_t fluid0) {
 // kFluidLossWarning of its initial mass, else "". Masses in kg per metre of width.
 inline std::string drained_warning(double mass0, double mass_now, double mass_out) {
   if (!(mass0 > 0) || !(mass_out > 0) || !(mass_now < kFluidLossWarning * mass0)) return "";
-  return fmt::format("the open boundaries took the water out: the domain holds {:.1f} % of its initial fluid mass "
-                     "({:.4g} of {:.4g} kg/m, {:.4g} kg/m out through outlets and sinks): the results describe what is "
-                     "left",
-                     100.0 * mass_now / mass0, mass_now, mass0, mass_out);
+  return fmt::format(
+      "the open boundaries took the water out: the domain holds {:.1f} % of its initial fluid mass "
+      "({:.4g} of {:.4g} kg/m, {:.4g} kg/m out through outlets and sinks): the results describe what is "
+      "left",
+      100.0 * mass_now / mass0, mass_now, mass0, mass_out);
 }
 
 }  // namespace nappe

@@ -39,9 +39,10 @@ void check_clock(const Checkpoint& ck, const Case& c, const std::vector<double>&
     refuse(fmt::format("next output event {} does not follow t = {:g} s", k.next_event, k.t));
   if (!(k.max_dev_seen >= 0 && k.max_dev_seen <= c.max_density_deviation) ||
       !(k.dt_max >= 0 && std::isfinite(k.dt_max)) || !(k.dt_min > 0) || (k.step > 0 && !(k.dt_min <= k.dt_max)))
-    refuse(fmt::format("extremes no run reaches (max density deviation {} of at most guard.max_density_deviation = "
-                       "{}, time steps {} to {} s)",
-                       k.max_dev_seen, c.max_density_deviation, k.dt_min, k.dt_max));
+    refuse(
+        fmt::format("extremes no run reaches (max density deviation {} of at most guard.max_density_deviation = "
+                    "{}, time steps {} to {} s)",
+                    k.max_dev_seen, c.max_density_deviation, k.dt_min, k.dt_max));
   if (k.evaluations < std::uint64_t(k.step))
     refuse(fmt::format("{} right-hand sides in {} steps (each step takes one at least)", k.evaluations, k.step));
 }
@@ -115,8 +116,9 @@ void check_ledger(const Checkpoint& ck, const Case& c, const Particles& initial,
   const MassLedger& f = ck.counters.flows;
   if (!std::isfinite(f.mass_in) || !(f.mass_out >= 0 && std::isfinite(f.mass_out)) ||
       !(f.volume_out >= 0 && std::isfinite(f.volume_out)) || !(f.mass_lost >= 0 && std::isfinite(f.mass_lost)))
-    refuse(fmt::format("its mass ledger is not finite or has a negative outflow (in {}, out {}, volume out {}, lost {})",
-                       f.mass_in, f.mass_out, f.volume_out, f.mass_lost));
+    refuse(
+        fmt::format("its mass ledger is not finite or has a negative outflow (in {}, out {}, volume out {}, lost {})",
+                    f.mass_in, f.mass_out, f.volume_out, f.mass_lost));
   if (c.boundaries.empty() && (f.mass_in != 0 || f.mass_out != 0 || f.volume_out != 0))
     refuse(fmt::format("its mass ledger books inflow or outflow (in {}, out {}) in a case without open boundaries",
                        f.mass_in, f.mass_out));
@@ -128,9 +130,10 @@ void check_ledger(const Checkpoint& ck, const Case& c, const Particles& initial,
     if (ps.kind[i] == Kind::fluid && ps.zone[i] == 0) stored += ps.m[i];
   const double booked = mass0 + f.mass_in - f.mass_out - f.mass_lost;
   if (!(std::abs(stored - booked) <= 1e-8 * (mass0 + std::abs(f.mass_in) + f.mass_out + f.mass_lost)))
-    refuse(fmt::format("its mass ledger does not close: the domain's fluid holds {:.10g} kg/m, the ledger books "
-                       "{:.10g} (initial {:.10g} + in {:.10g} - out {:.10g} - lost {:.10g})",
-                       stored, booked, mass0, f.mass_in, f.mass_out, f.mass_lost));
+    refuse(
+        fmt::format("its mass ledger does not close: the domain's fluid holds {:.10g} kg/m, the ledger books "
+                    "{:.10g} (initial {:.10g} + in {:.10g} - out {:.10g} - lost {:.10g})",
+                    stored, booked, mass0, f.mass_in, f.mass_out, f.mass_lost));
 }
 
 void check_outputs(const Checkpoint& ck, const std::string& dir, const Refuse& refuse) {
@@ -157,9 +160,10 @@ std::string steady_state_problem(const std::vector<double>& s, const SteadySpec&
   const double t_steady = s[0];
   if (t_steady == -1) return "";
   if (spec.metrics.empty() || !(t_steady >= spec.min_time && t_steady <= t * (1 + 1e-12)))
-    return fmt::format("steady at t = {} s; the case's [steady] allows -1 (not yet) or a time in [min_time = {} s, the "
-                       "restart's {} s]{}",
-                       t_steady, spec.min_time, t, spec.metrics.empty() ? " (and it watches no metric)" : "");
+    return fmt::format(
+        "steady at t = {} s; the case's [steady] allows -1 (not yet) or a time in [min_time = {} s, the "
+        "restart's {} s]{}",
+        t_steady, spec.min_time, t, spec.metrics.empty() ? " (and it watches no metric)" : "");
   return "";
 }
 

@@ -128,7 +128,8 @@ void Run::restore_states(const Checkpoint& ck) {
     std::string why = &p == steady_ ? steady_state_problem(s, c_.steady, t) : p.state_problem(s, t);
     if (why.empty()) {
       p.load_state(s);
-      if (!same_bits(p.save_state(), s)) why = fmt::format("{} numbers in a layout this probe does not write", s.size());
+      if (!same_bits(p.save_state(), s))
+        why = fmt::format("{} numbers in a layout this probe does not write", s.size());
     }
     if (!why.empty()) refuse(fmt::format("probe '{}'", p.name()), why);
   }
@@ -138,7 +139,8 @@ void Run::restore_states(const Checkpoint& ck) {
     std::string why = b.state_problem(s);
     if (why.empty()) {
       b.load_state(s);
-      if (!same_bits(b.save_state(), s)) why = fmt::format("{} numbers in a layout this boundary does not write", s.size());
+      if (!same_bits(b.save_state(), s))
+        why = fmt::format("{} numbers in a layout this boundary does not write", s.size());
     }
     if (!why.empty()) refuse(fmt::format("boundary '{}'", b.name()), why);
   }

@@ -31,7 +31,7 @@ struct RunOutcome {
   std::map<std::string, double> mass_balance;  // open boundaries: mass in, out, lost, stored, the error (empty without)
   int steady = -1;                             // [steady]: 1 steady, 0 not (-1: no [steady] table)
   double t_steady = 0;                         // when steady
-  std::vector<std::string> warnings;           // summary.json "warnings", the table's WARNING lines (run/fluid_loss.hpp)
+  std::vector<std::string> warnings;  // summary.json "warnings", the table's WARNING lines (run/fluid_loss.hpp)
 };
 
 // The case's [[check]] tables on the metrics (the ones that apply to this wall and dx), plus a

@@ -1,8 +1,8 @@
 #include "run/signals.hpp"
 
-#include <csignal>
 #include <cerrno>
 #include <climits>
+#include <csignal>
 #include <cstdlib>
 #include <iterator>
 #include <string>
@@ -76,9 +76,7 @@ long env_whole(const char* name, long lo, long hi, long fallback, const char* al
 
 }  // namespace
 
-long stop_after_steps() {
-  return env_whole("NAPPE_STOP_AFTER_STEPS", 1, LONG_MAX, 0, "a whole number of steps > 0");
-}
+long stop_after_steps() { return env_whole("NAPPE_STOP_AFTER_STEPS", 1, LONG_MAX, 0, "a whole number of steps > 0"); }
 
 void check_run_environment(int threads_option) {
   stop_after_steps();
@@ -92,9 +90,10 @@ void check_run_environment(int threads_option) {
   errno = 0;
   const long n = std::strtol(first.c_str(), &end, 10);
   if (errno != 0 || end == first.c_str() || *end != '\0' || n < 1 || n > kMaxThreads)
-    throw CaseError(fmt::format("environment variable OMP_NUM_THREADS: found '{}', allowed: a thread count in [1, {}] "
-                                "like --threads (or unset it)",
-                                std::string(s).substr(0, 64), kMaxThreads));
+    throw CaseError(
+        fmt::format("environment variable OMP_NUM_THREADS: found '{}', allowed: a thread count in [1, {}] "
+                    "like --threads (or unset it)",
+                    std::string(s).substr(0, 64), kMaxThreads));
 }
 
 }  // namespace nappe

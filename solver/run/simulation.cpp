@@ -355,9 +355,10 @@ int run_case(const Case& c, const RunOptions& opt) {
   try {
     return Run(c, opt).execute();
   } catch (const std::bad_alloc&) {  // past the up-front estimate (app/main.cpp): bad input, not a bug
-    throw CaseError(fmt::format("{}: key 'discretisation.dx': out of memory at dx = {:g} m: the run needs more than "
-                                "this process may use; use a larger dx or raise the limit",
-                                c.source_path, c.dx));
+    throw CaseError(
+        fmt::format("{}: key 'discretisation.dx': out of memory at dx = {:g} m: the run needs more than "
+                    "this process may use; use a larger dx or raise the limit",
+                    c.source_path, c.dx));
   }
 }
 

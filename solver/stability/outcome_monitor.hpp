@@ -53,7 +53,7 @@ class OutcomeMonitor final : public Probe {
   // takes the fallen water out), so energy_growth says nothing about the scheme: not watched.
   bool closed_ = true;
   double p_ref_ = 1, e_ref_ = 1, dx_ = 1;
-  std::size_t solids_ = 0;  // the case's solids (the leak tracker's entries name one)
+  std::size_t solids_ = 0;          // the case's solids (the leak tracker's entries name one)
   std::array<Sighting, 8> seen_{};  // by Outcome (stable unused)
   bool have_e0_ = false;
   double e0_ = 0;
