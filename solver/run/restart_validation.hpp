@@ -15,6 +15,9 @@
 //    velocity and pressure, density > 0; fluid count + lost = the scene's fluid count;
 //  - the VTK series: the names the run gives (snapshot_0000.vtp, ...), at times <= t, each
 //    file present; probes.csv unchanged up to its length at the checkpoint (its FNV-1a hash).
+// The probes' and open boundaries' states are checked by the run as it takes them back
+// (Run::restore_states, run/run_setup.cpp: each one's state_problem, then load and save
+// unchanged), the [steady] verdict by steady_state_problem below.
 // Anything else: CaseError naming the case file and the restart file (exit code 2).
 #include <cstdint>
 #include <string>
