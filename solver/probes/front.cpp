@@ -170,6 +170,10 @@ class Front final : public Probe {
     for (const auto& sr : series_) s.insert(s.end(), sr.sim.begin(), sr.sim.end());
     return s;
   }
+  std::string state_problem(const std::vector<double>& s, double t) const override {
+    if (s.size() >= 3 && !recorded_by(s[1], t)) return fmt::format("the last sample at t = {} s", s[1]);
+    return "";
+  }
   void load_state(const std::vector<double>& s) override {
     if (s.size() < 3) return;
     std::size_t k = 0;

@@ -155,6 +155,13 @@ class ImpactPressure final : public Probe {
     s.insert(s.end(), wet_.begin(), wet_.end());
     return s;
   }
+  // The samples' times (scaled, t*: record()) finite, >= 0 and rising.
+  std::string state_problem(const std::vector<double>& s, double /*t*/) const override {
+    for (std::size_t k = 0; k < s.size() / 3; ++k)
+      if (!(std::isfinite(s[k]) && s[k] >= 0) || (k > 0 && !(s[k] > s[k - 1])))
+        return fmt::format("a sample at t* = {} (the samples' times rise from 0)", s[k]);
+    return "";
+  }
   void load_state(const std::vector<double>& s) override {
     const std::size_t n = s.size() / 3;
     ts_.assign(s.begin(), s.begin() + n);

@@ -81,6 +81,10 @@ class Pressure final : public Probe {
     for (std::size_t k = 0; k < pts_.size(); ++k) s.insert(s.end(), {prev_[k], max_[k], integral_[k]});
     return s;
   }
+  std::string state_problem(const std::vector<double>& s, double t) const override {
+    if (s.size() >= 2 && !recorded_by(s[1], t)) return fmt::format("the last sample at t = {} s", s[1]);
+    return "";
+  }
   void load_state(const std::vector<double>& s) override {
     if (s.size() != 2 + 3 * pts_.size()) return;
     have_prev_ = s[0] != 0;

@@ -60,4 +60,15 @@ forge "$weir" "$out/w" inlet_velocity "the state of boundary 'pump': velocity .*
 forge "$weir" "$out/w" ledger_lost "its mass ledger does not close" --dx 0.02 --t-end 0.2 --set steady.window=0.05
 cp "$out/w.good/restart.bin" "$out/w/restart.bin"
 expect_rc 0 wrun --out "$out/w" --resume
+
+# ... and the states real runs write are taken back: a case of each stateful probe type, stopped
+# with its probes' memory filled (impact and pressure series, first contact, jet rows, the weir's
+# samples, still water), resumes.
+for spec in "validation/dam_break_pressure 0.02 150" "validation/weir 0.02 900" "verification/hydrostatic_tank 0.05 150"; do
+  set -- $spec
+  name=$(basename "$1")
+  NAPPE_STOP_AFTER_STEPS=$3 expect_rc 5 "$nappe" run "$here/../../$1" --quiet --threads 2 --dx "$2" --t-end 0.5 --out "$out/$name"
+  expect_rc 0 "$nappe" run "$here/../../$1" --quiet --threads 2 --dx "$2" --t-end 0.5 --out "$out/$name" --resume
+done
+echo "real restarts of every stateful probe type: resumed"
 echo "PASS"
