@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <new>
 #include <string>
 
 #include <fmt/format.h>
@@ -18,6 +19,7 @@
 
 #include "exec/phase_clock.hpp"
 #include "exec/thread_team.hpp"
+#include "model/case_error.hpp"
 #include "run/guard.hpp"
 #include "run/restart_validation.hpp"
 #include "run/run.hpp"
@@ -328,7 +330,10 @@ int Run::execute() {
   Checkpoint resumed = opt_.resume
                            ? load_for_resume(c_, dir_.string(), events_.size(), probes_.size(), boundaries_.size())
                            : Checkpoint{};
-  if (opt_.resume) validate_restart(resumed, c_, ps_, scene_, events_, dir_.string());  // a forged file is refused
+  if (opt_.resume) {  // a forged file is refused
+    validate_restart(resumed, c_, ps_, scene_, events_, dir_.string());
+    restore_states(resumed);
+  }
   open_probes_csv(resumed.csv_bytes);
   if (opt_.resume) resume(resumed);
   const StopSignals stop_signals;
@@ -343,6 +348,18 @@ int Run::execute() {
   return opt_.strict && !all_pass ? kChecksFailed : kOk;
 }
 
-int run_case(const Case& c, const RunOptions& opt) { return Run(c, opt).execute(); }
+int run_case(const Case& c, const RunOptions& opt) {
+  try {
+    check_run_environment(opt.threads);  // before the run folder is touched
+  } catch (const CaseError& e) { throw CaseError(fmt::format("{}: {}", c.source_path, e.what())); }
+  try {
+    return Run(c, opt).execute();
+  } catch (const std::bad_alloc&) {  // past the up-front estimate (app/main.cpp): bad input, not a bug
+    throw CaseError(
+        fmt::format("{}: key 'discretisation.dx': out of memory at dx = {:g} m: the run needs more than "
+                    "this process may use; use a larger dx or raise the limit",
+                    c.source_path, c.dx));
+  }
+}
 
 }  // namespace nappe

@@ -73,7 +73,7 @@ echo "locked output folder: refused; unlocked: runs"
 # summary.json and restart.bin (each written to NAME.tmp, then renamed). A fresh run owns its
 # folder (issue 28, class 9): a folder holding files it did not write is refused before
 # anything is written (exit 2); nothing was written through the link. (The full-disk path of
-# each writer, exit 6, is the tmpfs part below where mount works.)
+# each writer, exit 6, is the file-size limit and the tmpfs parts below.)
 for name in probes.csv snapshot_0000.vtp.tmp summary.json.tmp restart.bin.tmp; do
   dir="$out/full_${name%%.*}"
   mkdir -p "$dir"
@@ -82,6 +82,31 @@ for name in probes.csv snapshot_0000.vtp.tmp summary.json.tmp restart.bin.tmp; d
   [ "$(ls -A "$dir" | sort | tr '\n' ' ')" = ".nappe.lock $name " ] || { ls -A "$dir"; fail "the refused run wrote into $dir"; }
 done
 echo "/dev/full planted behind an output's name: refused as another run's file (exit 2), nothing written"
+
+# A symbolic link planted in a run's own folder while it is stopped (another user's write into
+# a shared run folder), under a name a resume keeps: never followed. probes.csv (cut back and
+# appended in place) is refused, exit 2; restart.bin.tmp (written anew, then renamed) is
+# replaced by a file of the run's own. The file the link points to is never written.
+echo "the user's file" >"$out/victim"
+NAPPE_STOP_AFTER_STEPS=3 expect_rc 5 timeout 60 "$nappe" run "$tank" --quiet --out "$out/link_resume" --checkpoint-every 0.005
+cp "$out/link_resume/probes.csv" "$out/victim"
+cp "$out/victim" "$out/victim.orig"
+ln -sf "$out/victim" "$out/link_resume/probes.csv"
+refused 2 "--resume: .*probes\.csv (is missing, unreadable or a symbolic link|.*)" "$nappe" run "$tank" --quiet --out "$out/link_resume" --resume
+same "$out/victim" "$out/victim.orig"
+NAPPE_STOP_AFTER_STEPS=3 expect_rc 5 timeout 60 "$nappe" run "$tank" --quiet --out "$out/link_tmp" --checkpoint-every 0.005
+ln -s "$out/victim" "$out/link_tmp/restart.bin.tmp"
+expect_rc 0 timeout 60 "$nappe" run "$tank" --quiet --out "$out/link_tmp" --checkpoint-every 0.005 --resume
+[ ! -L "$out/link_tmp/restart.bin.tmp" ] || fail "the link restart.bin.tmp is still there"
+same "$out/victim" "$out/victim.orig"
+echo "planted symlinks in a run's folder: never followed (probes.csv refused, restart.bin.tmp replaced, the target untouched)"
+
+# A full disk for each output: a file-size limit (ulimit -f, 8 KiB) makes the writes fail
+# (EFBIG; SIGXFSZ is caught, so the run is not killed by it): exit code 6 naming the file.
+for every in 0 0.005; do
+  refused 6 ": cannot write: File too large" bash -c 'ulimit -f 8; exec "$@"' - "$nappe" run "$tank" --quiet --out "$out/fsize_$every" --checkpoint-every "$every"
+done
+echo "file-size limit: exit code 6, never killed by SIGXFSZ"
 
 # A real small file system where mount works (root): the estimated output does not fit in
 # its free space, and the run is refused before it writes anything.
