@@ -174,6 +174,16 @@ bool Scene::inside_solid(double x, double y, double margin) const {
   return false;
 }
 
+void Scene::wrap_x(Particles& ps) const {
+  if (!periodic_x) return;
+  const double x0 = domain[0], length = domain[2] - domain[0];
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] != Kind::fluid) continue;
+    if (ps.x[i] < x0) ps.x[i] += length;
+    else if (ps.x[i] >= x0 + length) ps.x[i] -= length;
+  }
+}
+
 double Scene::distance_to_solid(double x, double y) const {
   double d = kInf;
   for (const auto& p : solids) d = std::min(d, p.contains(x, y) ? 0.0 : p.distance_to_boundary(x, y));
@@ -238,6 +248,7 @@ void add_walls(const Case& c, const TaitEOS& eos, Scene& s, std::unordered_map<l
       return dynamic_wall_initial_density(eos, c.rho0, c.gravity, eta_for_wall(c, s, x, y), y);
     };
     for (const auto& q : iface) {
+      if (s.outside_strip(q.x)) continue;  // a periodic x: the strip's points only
       const double rho = wall_rho(q.x, q.y);
       ps.add(Kind::wall_interface, q.x, q.y, 0, 0, rho, c.rho0 * dx * dx, q.nx, q.ny);
     }
@@ -254,7 +265,7 @@ void add_walls(const Case& c, const TaitEOS& eos, Scene& s, std::unordered_map<l
         for (long j = j0; j <= j1; ++j)
           for (long i = i0; i <= i1; ++i) {
             const double x = ox + i * dx, y = oy + j * dx;
-            if (!poly.contains(x, y)) continue;
+            if (!poly.contains(x, y) || s.outside_strip(x)) continue;
             const long long k = (static_cast<long long>(i) << 32) ^ (j & 0xffffffffLL);
             if (used.count(k)) continue;  // two solids overlap here: one particle
             const std::size_t near = hash.nearest(x, y, depth, ix, iy);
@@ -311,7 +322,7 @@ std::vector<std::array<double, 2>> water_lattice_points(const Case& c, const Sce
       const double x = ox + i * dx, y = oy + j * dx;
       const bool in = w.is_circle ? std::hypot(x - w.cx, y - w.cy) <= w.radius * (1 + 1e-12)
                                   : (w.shape.contains(x, y) || w.shape.distance_to_boundary(x, y) < 1e-9 * dx);
-      if (!in) continue;
+      if (!in || s.outside_strip(x)) continue;
       if (s.inside_solid(x, y, 0.5 * dx)) {
         overlap += dx * dx;
         continue;
@@ -376,6 +387,7 @@ Scene build_scene(const Case& c, const TaitEOS& eos) {
   for (const auto& sol : c.solids) s.solids.push_back(sol.shape);
   // Domain: given, or the bounding box of everything plus 10 % and a kernel support.
   s.domain = c.domain_auto ? bounding_domain(c, s) : c.domain;
+  s.periodic_x = c.periodic_x;
   check_extents(c, s);
   // Fluid: lattice points inside each water region, at least dx from every solid surface.
   std::unordered_map<long long, char> used;  // the lattice points the fluid took (add_walls)

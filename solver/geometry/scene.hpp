@@ -22,6 +22,7 @@ struct Scene {
   int dummy_layers = 0;
   CellMap cells;             // inside/outside by cell, and where the fluid can reach
   double reach_ceiling = 0;  // no cell above it is reached (geometry/cell_map.hpp)
+  bool periodic_x = false;   // domain.periodic_x: x wraps on [domain[0], domain[2])
 
   // Whether (x, y) lies inside a solid (strictly, by more than `margin`).
   bool inside_solid(double x, double y, double margin = 0.0) const;
@@ -30,6 +31,11 @@ struct Scene {
   bool penetrated(double x, double y) const { return cells.inside_solid(solids, x, y); }
   // Distance from (x, y) to the nearest solid surface (infinity without solids).
   double distance_to_solid(double x, double y) const;
+  // A periodic x: the strip the particles are built in, [domain[0], domain[2]) (a solid or water
+  // region reaching past it is cut there: its image across the seam stands for the rest).
+  bool outside_strip(double x) const { return periodic_x && (x < domain[0] - 1e-9 * dx || x >= domain[2] - 1e-9 * dx); }
+  // A periodic x: fluid that left the strip across one side comes back across the other.
+  void wrap_x(Particles& ps) const;
   bool in_domain(double x, double y) const {
     return x >= domain[0] && x <= domain[2] && y >= domain[1] && y <= domain[3];
   }

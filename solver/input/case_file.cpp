@@ -315,6 +315,32 @@ void read_regions(Reader& r, const toml::table& root, Case& c) {
   }
 }
 
+// domain.periodic_x: the box's width is the period. It must hold a whole number of lattice
+// spacings (the lattice tiles the strip) and at least three neighbour cells (support + skin: the
+// 3x3 stencil of particles/neighbour_grid.hpp then sees each image once); open boundaries take
+// particles out at an x the wrap would bring back.
+void check_periodic_x(Reader& r, const toml::table& root, const Case& c) {
+  if (!c.periodic_x) return;
+  const toml::node* n = root["domain"]["periodic_x"].node();
+  if (c.domain_auto) r.fail("domain.periodic_x", n, "needs domain.box: its x extent is the period");
+  if (!c.boundaries.empty())
+    r.fail("domain.periodic_x", n,
+           fmt::format("cannot be combined with open boundaries ([[boundary]] '{}'): a periodic strip has no inflow "
+                       "or outflow",
+                       c.boundaries[0].name));
+  const double width = c.domain[2] - c.domain[0], cells = width / c.dx;
+  if (std::abs(cells - std::round(cells)) > 1e-6 * std::max(1.0, cells))
+    r.fail("domain.periodic_x", n,
+           fmt::format("the box is {} m wide, {:.6g} dx: a periodic width must be a whole number of dx = {} m", width,
+                       cells, c.dx));
+  const double cell = (kernel_support_factor(c.kernel) + c.neighbour_skin) * c.h();
+  if (width < 3 * cell)
+    r.fail("domain.periodic_x", n,
+           fmt::format("the box is {} m wide: a periodic width must be at least three neighbour cells (3 x (support + "
+                       "skin) = {:.4g} m)",
+                       width, 3 * cell));
+}
+
 Case read(const toml::table& root, const std::string& file, std::vector<KeyDoc>* docs, double file_dx = 0) {
   Reader r(file, docs);
   Case c;
@@ -339,6 +365,7 @@ Case read(const toml::table& root, const std::string& file, std::vector<KeyDoc>*
                          "under gravity and the initial speed): set physics.c0 or physics.u_max",
                          c0));
     check_open_boundaries(c);
+    check_periodic_x(r, root, c);
   }
   return c;
 }

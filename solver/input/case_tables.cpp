@@ -37,6 +37,8 @@ void read_physics(Reader& r, const toml::table& root, Case& c) {
            "expected largest speed; 0: sqrt(2 g H) with H the height of the water (or the initial speed if larger)");
   r.number(ph, "physics.", "nu", c.nu, "m^2/s", 0, 1, false,
            "laminar kinematic viscosity (Morris et al. 1997; walls no-slip); 0: none (water: 1e-6)");
+  r.number(ph, "physics.", "body_force_x", c.body_force_x, "m/s^2", -1000, 1000, false,
+           "body force per unit mass along +x beside gravity (drives a periodic channel flow, e.g. Poiseuille)");
   r.reject_unknown(ph, "physics.", r.allowed_under("physics."));
 }
 
@@ -132,6 +134,10 @@ void read_domain_and_guard(Reader& r, const toml::table& root, Case& c) {
     c.domain = {box[0], box[1], box[2], box[3]};
     c.domain_auto = false;
   }
+  r.boolean(dm, "domain.", "periodic_x", c.periodic_x,
+            "the box's x extent wraps (a particle leaving at xmax enters at xmin; the solids are cut to it); needs "
+            "domain.box of a width that is a whole number of dx and at least three neighbour cells, and no open "
+            "boundaries");
   r.reject_unknown(dm, "domain.", r.allowed_under("domain."));
 
   const auto& gu = sub_table(r, root, "guard");

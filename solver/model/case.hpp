@@ -94,7 +94,8 @@ struct Case {
 
   // [physics]
   double rho0 = 1000.0, gamma = 7.0, gravity = 9.81, c0 = 0.0, c0_factor = 10.0, u_max = 0.0;
-  double nu = 0.0;  // laminar kinematic viscosity (m^2/s), 0: none (physics/laminar_viscosity_morris1997.hpp)
+  double nu = 0.0;            // laminar kinematic viscosity (m^2/s), 0: none (physics/laminar_viscosity_morris1997.hpp)
+  double body_force_x = 0.0;  // a body force per unit mass along +x beside gravity (m/s^2): drives a channel flow
   // [discretisation]
   double dx = 0.01;
   KernelKind kernel{};     // the first of KernelShapes
@@ -118,6 +119,7 @@ struct Case {
   // [domain]
   std::array<double, 4> domain{0, 0, 0, 0};  // xmin ymin xmax ymax
   bool domain_auto = true;
+  bool periodic_x = false;  // the box's x extent wraps: a particle leaving at xmax enters at xmin
   // [guard]
   double max_density_deviation = 0.3;  // |rho/rho0 - 1| above this stops the run
   // [outcome] (model/outcome_thresholds.hpp: the detectors' stated thresholds; they only observe)

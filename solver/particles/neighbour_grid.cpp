@@ -33,7 +33,7 @@ double NeighbourGrid::max_displacement(const Particles& ps) const {
       [&](std::size_t lo, std::size_t hi) {
         double m = 0.0;
         for (std::size_t i = lo; i < hi; ++i) {
-          const double dx = x[i] - xr[i], dy = y[i] - yr[i];
+          const double dx = separation_x(x[i] - xr[i]), dy = y[i] - yr[i];
           m = std::max(m, dx * dx + dy * dy);
         }
         return m;
@@ -69,6 +69,12 @@ void NeighbourGrid::sort_and_build(Particles& ps, double cell_size) {
   if (!(nxd * nyd < 1.0e9)) throw std::runtime_error("neighbour grid: domain too large for its cells");
   nx_ = static_cast<int>(nxd) + 1;
   ny_ = static_cast<int>(nyd) + 1;
+  if (period_ > 0) {  // whole columns at least a cell wide tile the strip, one padding column each side
+    const int columns = static_cast<int>(std::floor(period_ / cell_ * (1 + 1e-12)));
+    if (columns < 3) throw std::runtime_error("neighbour grid: a periodic strip narrower than three cells");
+    nx_ = columns + 2;
+    inv_cell_x_ = columns / period_;
+  }
   const std::size_t ncell = static_cast<std::size_t>(nx_) * ny_;
 
   const std::size_t nkey = 2 * ncell;
@@ -130,6 +136,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> NeighbourGrid::missing_pair
   }
   Particles now = ps;
   NeighbourGrid fresh;
+  fresh.set_periodic_x(period_x0_, period_);
   fresh.rebuild(now, support * (1 + 1e-9));
   std::vector<std::uint32_t> index_of(ps.size());  // stable id -> index in ps
   std::vector<std::uint32_t> listed;
@@ -150,7 +157,7 @@ std::vector<std::pair<std::uint32_t, std::uint32_t>> NeighbourGrid::missing_pair
     for (const Span sp : {fresh.fluid_neighbours(a), fresh.wall_neighbours(a)})
       for (std::size_t k = 0; k < sp.n; ++k) {
         const std::uint32_t b = sp.first[k];
-        const double dx = now.x[a] - now.x[b], dy = now.y[a] - now.y[b];
+        const double dx = separation_x(now.x[a] - now.x[b]), dy = now.y[a] - now.y[b];
         if (dx * dx + dy * dy >= s2) continue;
         if (!std::binary_search(listed.begin(), listed.end(), index(now.id[b])))
           missing.emplace_back(now.id[a], now.id[b]);
@@ -169,7 +176,7 @@ std::size_t NeighbourGrid::append_within(double xi, double yi, double r2max, std
   const double* x = x_ref_.data();
   const double* y = y_ref_.data();
   for (std::uint32_t j = b; j < e; ++j) {
-    const double dx = xi - x[j], dy = yi - y[j];
+    const double dx = separation_x(xi - x[j]), dy = yi - y[j];
     out[n] = j;
     n += static_cast<std::size_t>((dx * dx + dy * dy < r2max) & (j != i));
   }
@@ -197,9 +204,8 @@ void NeighbourGrid::build_lists(const Particles& ps) {
     const std::size_t lo = chunk_begin(n, t, chunks), hi = chunk_begin(n, t + 1, chunks);
     std::size_t bound = 0, widest = 0;
     for (std::size_t i = lo; i < hi; ++i) {
-      const Rows rows = stencil(x[i], y[i]);
       std::size_t cand = 0;
-      for (int k = 0; k < 3; ++k) cand += rows.end[k] - rows.begin[k];
+      for_each_stencil_cell(x[i], y[i], [&](std::size_t cc) { cand += start_[2 * cc + 2] - start_[2 * cc]; });
       bound += cand;
       widest = std::max(widest, cand);
     }
@@ -215,13 +221,10 @@ void NeighbourGrid::build_lists(const Particles& ps) {
       first_[i] = out;
       std::size_t nf = 0, nw = 0;
       const bool wall_i = kind[i] != Kind::fluid;  // a wall particle lists only fluid
-      const int cx = cell_x(xi), cy = cell_y(yi);
-      for (int row = cy - 1; row <= cy + 1; ++row)
-        for (int col = cx - 1; col <= cx + 1; ++col) {
-          const std::size_t cc = static_cast<std::size_t>(row) * nx_ + col;
-          nf = append_within(xi, yi, r2max, start_[2 * cc], start_[2 * cc + 1], i, out, nf);
-          if (!wall_i) nw = append_within(xi, yi, r2max, start_[2 * cc + 1], start_[2 * cc + 2], i, walls.data(), nw);
-        }
+      for_each_stencil_cell(xi, yi, [&](std::size_t cc) {
+        nf = append_within(xi, yi, r2max, start_[2 * cc], start_[2 * cc + 1], i, out, nf);
+        if (!wall_i) nw = append_within(xi, yi, r2max, start_[2 * cc + 1], start_[2 * cc + 2], i, walls.data(), nw);
+      });
       std::copy(walls.begin(), walls.begin() + static_cast<std::ptrdiff_t>(nw), out + nf);
       n_fluid_[i] = static_cast<std::uint32_t>(nf);
       n_wall_[i] = static_cast<std::uint32_t>(nw);

@@ -13,6 +13,11 @@
 // step may add, reaches skin/2; covers() tests the criterion at the positions now (the time
 // loop tests it at every stage and redoes a step that broke it); missing_pairs() checks the
 // lists against a fresh build (the debug check NAPPE_CHECK_LISTS=1, and the unit tests).
+// A periodic x (set_periodic_x, the case's domain.periodic_x): the columns of cells tile the
+// strip [x0, x0 + length) and wrap, and a pair's x separation is its nearest image's
+// (separation_x): the lists, the displacement test and the pair loop see across the seam.
+// for_each_candidate and stencil() do not wrap (the probes' kernel sums stop at the seam).
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <utility>
@@ -76,7 +81,8 @@ class NeighbourGrid {
   // The neighbour lists, valid until the next rebuild while covers() holds (every pair within
   // the support is listed; the caller applies the distance test). A fluid particle
   // lists its fluid neighbours, then its wall neighbours; a wall particle its fluid neighbours
-  // only. Entries ascend in j (cell-scan order), whatever the number of threads.
+  // only. Entries ascend in j (cell-scan order; in a periodic strip the far side's column
+  // comes in stencil order), whatever the number of threads.
   struct Span {
     const std::uint32_t* first;
     std::size_t n;
@@ -85,6 +91,17 @@ class NeighbourGrid {
   Span wall_neighbours(std::size_t i) const { return {first_[i] + n_fluid_[i], n_wall_[i]}; }
 
   double cell_size() const { return cell_; }
+
+  // x wraps on [x0, x0 + length) from the next build on (length <= 0: not periodic). The strip
+  // must hold at least three cells.
+  void set_periodic_x(double x0, double length) {
+    period_x0_ = x0;
+    period_ = length > 0 ? length : 0.0;
+    valid_ = false;
+  }
+  double period_x() const { return period_; }
+  // The x separation d = x_i - x_j of a pair, that of the nearest image in a periodic strip.
+  double separation_x(double d) const { return period_ > 0 ? d - period_ * std::nearbyint(d / period_) : d; }
 
   // Contiguous ranges of particles of about equal work for `parts` threads, from the lists'
   // lengths (as of the last build): [bounds[t], bounds[t+1]) for thread t. For the pair loop a
@@ -97,12 +114,30 @@ class NeighbourGrid {
   const std::vector<std::size_t>& balanced_ranges(std::size_t parts, Work w) const;
 
  private:
-  int cell_x(double x) const { return clampi(static_cast<int>((x - xmin_) * inv_cell_), 1, nx_ - 2); }
+  int cell_x(double x) const {
+    if (period_ > 0) {  // columns 1 .. nx_ - 2 tile the strip
+      const int n = nx_ - 2, k = static_cast<int>(std::floor((x - period_x0_) * inv_cell_x_)) % n;
+      return 1 + (k < 0 ? k + n : k);
+    }
+    return clampi(static_cast<int>((x - xmin_) * inv_cell_), 1, nx_ - 2);
+  }
+  // A stencil column: in a periodic strip the padding columns stand for the far side's.
+  int wrap_column(int col) const {
+    if (period_ <= 0) return col;
+    return col == 0 ? nx_ - 2 : (col == nx_ - 1 ? 1 : col);
+  }
   int cell_y(double y) const { return clampi(static_cast<int>((y - ymin_) * inv_cell_), 1, ny_ - 2); }
   static int clampi(int v, int lo, int hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
   void sort_and_build(Particles& ps, double cell_size);
+  // fn(cell) for the 3x3 cells around the cell of (x, y), row by row (columns wrapped).
+  template <class Fn> void for_each_stencil_cell(double x, double y, Fn&& fn) const {
+    const int cx = cell_x(x), cy = cell_y(y);
+    for (int row = cy - 1; row <= cy + 1; ++row)
+      for (int col = cx - 1; col <= cx + 1; ++col) fn(static_cast<std::size_t>(row) * nx_ + wrap_column(col));
+  }
   double xmin_ = 0, ymin_ = 0, cell_ = 1, inv_cell_ = 1;
+  double period_x0_ = 0, period_ = 0, inv_cell_x_ = 1;  // a periodic x: the strip and its columns' width
   bool valid_ = false;
   std::vector<double> x_ref_, y_ref_;  // positions at the build, in the store's order
   int nx_ = 3, ny_ = 3;

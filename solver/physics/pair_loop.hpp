@@ -147,7 +147,7 @@ template <class Eval, class Wall, class Density> class PairLoop {
  public:
   PairLoop(const Particles& ps, const NeighbourGrid& grid, const Eval& ev, const SchemeParams& sp,
            const StageFields& sf)
-      : grid_(grid), wall_(sp), gate_(sp.wall_gate), support2_(ev.k.support2), gx_(sp.gx),
+      : grid_(grid), wall_(sp), gate_(sp.wall_gate), support2_(ev.k.support2), gx_(sp.gx + sp.body_force_x),
         gy_(sp.gy), terms_{PairArrays(ps, sf),
                            ev,
                            Density{sp.delta * sp.h * sp.c0},
@@ -197,7 +197,7 @@ template <class Eval, class Wall, class Density> class PairLoop {
     PairSums s;
     for (std::size_t k = 0; k < fl.n; ++k) {
       const std::uint32_t j = fl.first[k];
-      const double dx = a.x[i] - a.x[j], dy = a.y[i] - a.y[j], r2 = dx * dx + dy * dy;
+      const double dx = grid_.separation_x(a.x[i] - a.x[j]), dy = a.y[i] - a.y[j], r2 = dx * dx + dy * dy;
       if (r2 >= support2_ || -(dx * a.nx[i] + dy * a.ny[i]) <= -gate_) continue;
       t.template continuity<true>(s, j, dx, dy, r2, t.ev.F(r2), -a.u[j], -a.v[j]);
     }
@@ -216,7 +216,7 @@ template <class Eval, class Wall, class Density> class PairLoop {
     double in_support = 0.0;
     for (std::size_t k = 0; k < fl.n; ++k) {
       const std::uint32_t j = fl.first[k];
-      const double dx = xi - a.x[j], dy = yi - a.y[j], r2 = dx * dx + dy * dy;
+      const double dx = grid_.separation_x(xi - a.x[j]), dy = yi - a.y[j], r2 = dx * dx + dy * dy;
       if (r2 >= support2_) continue;  // the list's skin: ~25 % of its entries
       in_support += 1.0;
       const double F = t.ev.F(r2);
@@ -235,7 +235,7 @@ template <class Eval, class Wall, class Density> class PairLoop {
     const NeighbourGrid::Span fl = grid_.fluid_neighbours(i);
     for (std::size_t k = 0; k < fl.n; ++k) {
       const std::uint32_t j = fl.first[k];
-      const double dx = a.x[i] - a.x[j], dy = a.y[i] - a.y[j], r2 = dx * dx + dy * dy;
+      const double dx = grid_.separation_x(a.x[i] - a.x[j]), dy = a.y[i] - a.y[j], r2 = dx * dx + dy * dy;
       if (r2 >= support2_) continue;
       fn(j, dx, dy, r2, t.ev.F(r2));
     }
@@ -266,7 +266,7 @@ template <class Eval, class Wall, class Density> class PairLoop {
     std::uint64_t pairs = 0;
     for (std::size_t k = 0; k < wl.n; ++k) {
       const std::uint32_t j = wl.first[k];
-      const double dx = a.x[i] - a.x[j], dy = a.y[i] - a.y[j], r2 = dx * dx + dy * dy;
+      const double dx = grid_.separation_x(a.x[i] - a.x[j]), dy = a.y[i] - a.y[j], r2 = dx * dx + dy * dy;
       if (r2 >= support2_) continue;
       if (dx * a.nx[j] + dy * a.ny[j] <= -gate_) continue;  // the far side of a plate
       wall_.contact(a.kind[j], r2, dx, dy, s);

@@ -36,6 +36,10 @@ struct SchemeParams {
   WallParams wall_params;                         // [wall] keys, every default filled in (Case::resolved_wall_params)
   double nu = 0.0;                                // laminar kinematic viscosity (Morris 1997; m^2/s), 0: none
   double wall_gate = 0.0075;                      // fluid sees a wall particle only if (x_a - x_s).n_s > -gate
+  // A driving acceleration along x (m/s^2; physics.body_force_x), in the momentum equation only:
+  // in a periodic channel the viscous stress balances it, not the pressure, so the wall
+  // pressure (Adami's g term) and the hydrostatic correction leave it out.
+  double body_force_x = 0.0;
 };
 
 }  // namespace nappe

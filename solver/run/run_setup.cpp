@@ -31,6 +31,7 @@ SchemeParams scheme_params(const Case& c, const TaitEOS& eos) {
   sp.c0 = eos.c0;
   sp.gamma = c.gamma;
   sp.gx = 0.0;
+  sp.body_force_x = c.body_force_x;
   sp.gy = -c.gravity;
   sp.delta = c.delta;
   sp.kernel_table = c.kernel_table;
@@ -78,6 +79,7 @@ Run::Run(const Case& c, const RunOptions& opt)
       n_wall_(ps_.size() - n_fluid0_), mass0_(globals(ps_, c.rho0, c.gravity).mass), skin_(c.neighbour_skin * sp_.h),
       cell_(scene_.support + skin_), cfl_(c.effective_cfl()), integrator_(make_integrator(*c.integrator)),
       vtk_(dir_.string()) {
+  if (c.periodic_x) grid_.set_periodic_x(scene_.domain[0], scene_.domain[2] - scene_.domain[0]);
   grid_.rebuild(ps_, cell_);
   k_.flows.next_id = ps_.size();  // the scene's identities are 0 .. n-1
   boundaries_ = make_open_boundaries(c);

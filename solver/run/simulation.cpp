@@ -78,6 +78,7 @@ std::string settle(const Case& c, const SchemeParams& sp, const TaitEOS& eos, co
     double vmax = 0;
     const double dt = cfl_time_step(ps, eos, sp.h, c.effective_cfl(), skin, c.output_interval, vmax);
     integrator.step(ps, dt, rate_fn);
+    scene.wrap_x(ps);
     GuardVerdict v = check_state(ps, c.rho0, c.max_density_deviation);
     for (std::size_t i = 0; i < ps.size() && v.ok; ++i)
       if (ps.kind[i] == Kind::fluid && !scene.in_domain(ps.x[i], ps.y[i]))
@@ -227,6 +228,7 @@ bool Run::step_once() {
   k_.dt_min = std::min(k_.dt_min, dt);
   k_.dt_max = std::max(k_.dt_max, dt);
   phase_clock().switch_to(Phase::other);
+  scene_.wrap_x(ps_);  // a periodic x (the lists see through the seam: particles/neighbour_grid.hpp)
   const bool removed = count_lost_and_penetrated();
   if (exchange_open_boundaries() || removed) rebuild_neighbours_after_insert_or_remove();
   {

@@ -14,7 +14,7 @@ OutcomeMonitor::OutcomeMonitor(const Case& c) : Probe(TypedTable{"outcome", "out
   e_ref_ = 0.5 * u * u;
   p_ref_ = c.rho0 * e_ref_;
   dx_ = c.dx;
-  closed_ = c.boundaries.empty();
+  closed_ = c.boundaries.empty() && c.body_force_x == 0;  // no inflow, outflow or driving force: energy bounded
 }
 
 void OutcomeMonitor::see(Outcome o, double t, const Particles& ps, std::size_t i, double value) {
@@ -97,7 +97,8 @@ Outcome OutcomeMonitor::verdict() const {
 void OutcomeMonitor::finish(const ProbeContext&, Metrics& m) {
   m["outcome_noise_max"] = noise_max_;
   m["outcome_pairing_share_max"] = pairing_max_;
-  m["outcome_energy_growth_max"] = closed_ ? energy_growth_max_ : NAN;  // not watched with open boundaries
+  m["outcome_energy_growth_max"] =
+      closed_ ? energy_growth_max_ : NAN;  // not watched with open boundaries or a body force
 }
 
 nlohmann::json OutcomeMonitor::to_json() const {

@@ -36,7 +36,7 @@ void adami_wall_pressure(Particles& ps, const NeighbourGrid& grid, const K& kern
     const NeighbourGrid::Span fluid = grid.fluid_neighbours(s);
     for (std::size_t k = 0; k < fluid.n; ++k) {
       const std::uint32_t a = fluid.first[k];
-      const double dx = x[a] - xs, dy = y[a] - ys, r2 = dx * dx + dy * dy;
+      const double dx = grid.separation_x(x[a] - xs), dy = y[a] - ys, r2 = dx * dx + dy * dy;
       if (r2 >= kern.support2) continue;
       if (dx * nxs + dy * nys <= -sp.wall_gate) continue;  // fluid behind this surface
       const double wv = (sp.kernel_table ? kern.w_fast(r2) : kern.w_r2(r2)) * V[a];

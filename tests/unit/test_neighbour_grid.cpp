@@ -6,7 +6,9 @@
 // (radius = cell size) equal brute force on mixed fluid/wall sets, split fluid then walls, walls
 // listing fluid only, in ascending order; after moves below skin/2 they still hold every pair
 // within the support. Verlet's criterion: covers(), update(), invalidate(), missing_pairs() (the
-// debug check) and lists rebuilt from saved reference positions.
+// debug check) and lists rebuilt from saved reference positions. A periodic strip: the lists
+// equal brute force with the nearest image in x, also after moves that carry particles across
+// the seam and their wrap back into the strip.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -338,4 +340,53 @@ TEST(NeighbourGrid, ListsRebuiltFromTheReferencePositionsAreTheSame) {
     ASSERT_EQ(std::vector<std::uint32_t>(c.first, c.first + c.n), std::vector<std::uint32_t>(d.first, d.first + d.n));
   }
   EXPECT_EQ(g.max_displacement(ps), h.max_displacement(ps));
+}
+
+// A periodic x (domain.periodic_x): every pair within the radius by the nearest image in x, as
+// sets (the seam's column comes in stencil order), on strips of exactly three cells and wider.
+void expect_periodic_lists(const Particles& ps, const NeighbourGrid& g, double radius, double length, bool exact) {
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    std::set<std::uint32_t> want, got;
+    for (std::size_t j = 0; j < ps.size(); ++j) {
+      double dx = ps.x[i] - ps.x[j];
+      dx -= length * std::nearbyint(dx / length);
+      const double dy = ps.y[i] - ps.y[j];
+      if (j == i || dx * dx + dy * dy >= radius * radius) continue;
+      if (ps.kind[j] == Kind::fluid || ps.kind[i] == Kind::fluid) want.insert(static_cast<std::uint32_t>(j));
+    }
+    for (const auto sp : {g.fluid_neighbours(i), g.wall_neighbours(i)})
+      for (std::size_t k = 0; k < sp.n; ++k) EXPECT_TRUE(got.insert(sp.first[k]).second) << "listed twice: " << i;
+    if (exact) {
+      EXPECT_EQ(got, want) << "particle " << i;
+    } else {
+      for (auto j : want) EXPECT_TRUE(got.count(j)) << i << "-" << j;
+    }
+  }
+}
+
+TEST(NeighbourGrid, PeriodicStripListsMatchBruteForceWithTheNearestImage) {
+  for (const double cells : {3.0, 3.7, 6.0}) {
+    const double length = cells * kCell, x0 = -0.013;
+    std::mt19937_64 rng(21);
+    std::uniform_real_distribution<double> X(x0, x0 + length), Y(0.0, 0.1);
+    Particles ps;
+    for (std::size_t i = 0; i < 600; ++i) {
+      const Kind k = i % 4 == 0 ? Kind::wall_dummy : Kind::fluid;
+      ps.add(k, X(rng), Y(rng), 0, 0, 1000, 0.1);
+    }
+    NeighbourGrid g;
+    g.set_periodic_x(x0, length);
+    g.rebuild(ps, kCell);
+    EXPECT_EQ(g.period_x(), length);
+    expect_periodic_lists(ps, g, kCell, length, true);
+    // Moves below skin/2, then the wrap into the strip the run does after a step: still covered.
+    move_below_half_the_skin(ps, 22);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      if (ps.x[i] < x0) ps.x[i] += length;
+      if (ps.x[i] >= x0 + length) ps.x[i] -= length;
+    }
+    EXPECT_TRUE(g.covers(ps, 0.2 * kH)) << "a wrap is no displacement";
+    expect_periodic_lists(ps, g, kSupport, length, false);
+    EXPECT_TRUE(g.missing_pairs(ps, kSupport).empty());
+  }
 }
