@@ -1,4 +1,4 @@
-// Plane Poiseuille flow in a periodic channel (docs/method.md, "Where a wall is"): the flow
+// Plane Poiseuille flow in a periodic channel (docs/method.md section 9): the flow
 // between two plates at y_b and y_t (the water region's bottom and top), driven by the body
 // force G = physics.body_force_x against the viscosity nu = physics.nu, has the steady profile
 //   u(y) = G / (2 nu) (y - y_b) (y_t - y),   flow rate Q = G H^3 / (12 nu),  H = y_t - y_b
