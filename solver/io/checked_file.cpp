@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 namespace nappe {
 
@@ -57,11 +58,12 @@ void CheckedFile::close() {
   if (::close(fd) != 0) throw_write_error(path_, errno);
 }
 
-void write_file(const std::string& path, std::string_view text) {
-  const std::string tmp = path + ".tmp";
+void write_file(const std::string& path, std::string_view text, bool durable) {
+  const std::string tmp = path + ".tmp";  // made anew: a symlink planted under its name is removed, not followed
   try {
     CheckedFile f(tmp, CheckedFile::Mode::fresh);
     f.write(text);
+    if (durable) f.sync();
     f.close();
   } catch (const WriteError& e) {
     std::remove(tmp.c_str());
@@ -71,6 +73,13 @@ void write_file(const std::string& path, std::string_view text) {
     const int err = errno;
     std::remove(tmp.c_str());
     throw_write_error(path, err);
+  }
+  if (!durable) return;
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd >= 0) {
+    ::fsync(fd);
+    ::close(fd);
   }
 }
 

@@ -58,8 +58,9 @@ class CheckedFile {
 };
 
 // Writes `text` to `path` through a temporary file renamed over it: a failed write leaves the
-// old file (if any) as it was. Throws WriteError.
-void write_file(const std::string& path, std::string_view text);
+// old file (if any) as it was. `durable`: the data is on the disk before the rename, and the
+// rename itself after it (the restart file). Throws WriteError.
+void write_file(const std::string& path, std::string_view text, bool durable = false);
 
 // A text file composed with operator<< in memory and written whole, checked, by close().
 class TextFile : public std::ostringstream {

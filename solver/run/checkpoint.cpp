@@ -143,30 +143,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& ck) {
   o.vec(ck.list_y);
   o.pod(fnv1a(o.buf.data(), o.buf.size()));
 
-  // A new temporary file (a symlink planted under its name is removed, not followed), on the
-  // disk before it is renamed over the old restart file.
-  const std::string tmp = path + ".tmp";
-  try {
-    CheckedFile f(tmp, CheckedFile::Mode::fresh);
-    f.write(o.buf);
-    f.sync();
-    f.close();
-  } catch (const WriteError& e) {
-    std::remove(tmp.c_str());
-    throw_write_error(path, e.err);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    std::remove(tmp.c_str());
-    throw_write_error(path, err);
-  }
-  // Make the rename itself durable.
-  const std::string dir = std::filesystem::path(path).parent_path().string();
-  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
+  write_file(path, o.buf, true);  // on the disk before it replaces the old one
 }
 
 Checkpoint read_checkpoint(const std::string& path, std::uint64_t max_bytes) {

@@ -122,7 +122,7 @@ def scene(work):
 def test_run(nappe, work):
     scene(work)
     run = os.path.join(work, "run")
-    rc, text = sh(nappe, "run", os.path.join(work, "case.toml"), "--out", run, "--quiet", "--threads", "1")
+    rc, text = sh(nappe, "run", os.path.join(work, "case.toml"), "--out", run, "--quiet", "--threads", "1", "--force")
     if not check(rc == 0, f"nappe run failed ({rc}): {text}"):
         return
     rc, text, m = report(nappe, os.path.join(work, "run-report.pdf"), run)

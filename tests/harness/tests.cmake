@@ -25,6 +25,7 @@ set_tests_properties(report_smoke PROPERTIES LABELS "fast;report" TIMEOUT 900 DE
 file(GLOB NAPPE_STUDY_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/verification/*/study*.toml
      ${CMAKE_SOURCE_DIR}/validation/*/study*.toml)
 set(_nappe_nightly_studies)
+set(_nappe_weekly_studies)
 foreach(f ${NAPPE_STUDY_FILES})
   get_filename_component(_dir ${f} DIRECTORY)
   get_filename_component(_case ${_dir} NAME)
@@ -53,20 +54,16 @@ foreach(f ${NAPPE_STUDY_FILES})
                        DEPENDS ${_case} RESOURCE_LOCK nappe_cores ENVIRONMENT "OMP_WAIT_POLICY=passive")
   list(APPEND _nappe_${_label}_studies ${_name})
 endforeach()
-add_test(NAME nightly.report
-         COMMAND ${CMAKE_COMMAND} -DNAPPE=$<TARGET_FILE:nappe> -DPYTHON=${NAPPE_PYTHON}
-                 -DSOURCE=${CMAKE_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR} -DSTUDIES=${CMAKE_BINARY_DIR}/studies
-                 -DOUT=${CMAKE_BINARY_DIR}/verification-report.pdf -P ${CMAKE_SOURCE_DIR}/reports/report.cmake)
-set_tests_properties(nightly.report PROPERTIES LABELS "nightly" TIMEOUT 900 DEPENDS "${_nappe_nightly_studies}"
-                     RESOURCE_LOCK nappe_cores ENVIRONMENT "OMP_WAIT_POLICY=passive")
-# The weekly set ends with the same report, from every study folder the nightly and the weekly
-# left in build/studies.
-add_test(NAME weekly.report
-         COMMAND ${CMAKE_COMMAND} -DNAPPE=$<TARGET_FILE:nappe> -DPYTHON=${NAPPE_PYTHON}
-                 -DSOURCE=${CMAKE_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR} -DSTUDIES=${CMAKE_BINARY_DIR}/studies
-                 -DOUT=${CMAKE_BINARY_DIR}/verification-report.pdf -P ${CMAKE_SOURCE_DIR}/reports/report.cmake)
-set_tests_properties(weekly.report PROPERTIES LABELS "weekly" TIMEOUT 900 DEPENDS "${_nappe_weekly_studies}"
-                     RESOURCE_LOCK nappe_cores ENVIRONMENT "OMP_WAIT_POLICY=passive")
+# Each set ends with the report, nightly.report and weekly.report, rendered from every study
+# folder in build/studies (the weekly's from the nightly's and its own).
+foreach(_set nightly weekly)
+  add_test(NAME ${_set}.report
+           COMMAND ${CMAKE_COMMAND} -DNAPPE=$<TARGET_FILE:nappe> -DPYTHON=${NAPPE_PYTHON}
+                   -DSOURCE=${CMAKE_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR} -DSTUDIES=${CMAKE_BINARY_DIR}/studies
+                   -DOUT=${CMAKE_BINARY_DIR}/verification-report.pdf -P ${CMAKE_SOURCE_DIR}/reports/report.cmake)
+  set_tests_properties(${_set}.report PROPERTIES LABELS "${_set}" TIMEOUT 900 DEPENDS "${_nappe_${_set}_studies}"
+                       RESOURCE_LOCK nappe_cores ENVIRONMENT "OMP_WAIT_POLICY=passive")
+endforeach()
 
 # fast;study  map_fast: the small stability map (map_fast.toml: 2 walls x 2 impact speeds,
 #             4 runs, seconds), then check_map.py on its study folder (outcomes, first sightings,

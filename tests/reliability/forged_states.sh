@@ -52,12 +52,12 @@ grep -Eq "restart\.bin: cannot open the restart file: it holds 3221225472 bytes,
 echo "3 GB restart file: refused by its size at once"
 
 # An open case (an inlet and a sink): the inlet's state.
-wrun() { "$nappe" run "$weir" --quiet --threads 2 --dx 0.02 --t-end 0.2 --set steady.window=0.05 "$@"; }
+wrun() { "$nappe" run "$weir" --quiet --threads 2 --dx 0.02 --t-end 0.2 --set steady.window=0.05 --set steady.min_time=0.1 "$@"; }
 NAPPE_STOP_AFTER_STEPS=30 expect_rc 5 wrun --out "$out/w"
 cp -r "$out/w" "$out/w.good"
-forge "$weir" "$out/w" inlet_rows "the state of boundary 'pump': 1000000000 rows; the buffer holds 1 to [0-9]+" --dx 0.02 --t-end 0.2 --set steady.window=0.05
-forge "$weir" "$out/w" inlet_velocity "the state of boundary 'pump': velocity .* m/s, not q / \(N dx\)" --dx 0.02 --t-end 0.2 --set steady.window=0.05
-forge "$weir" "$out/w" ledger_lost "its mass ledger does not close" --dx 0.02 --t-end 0.2 --set steady.window=0.05
+forge "$weir" "$out/w" inlet_rows "the state of boundary 'pump': 1000000000 rows; the buffer holds 1 to [0-9]+" --dx 0.02 --t-end 0.2 --set steady.window=0.05 --set steady.min_time=0.1
+forge "$weir" "$out/w" inlet_velocity "the state of boundary 'pump': velocity .* m/s, not q / \(N dx\)" --dx 0.02 --t-end 0.2 --set steady.window=0.05 --set steady.min_time=0.1
+forge "$weir" "$out/w" ledger_lost "its mass ledger does not close" --dx 0.02 --t-end 0.2 --set steady.window=0.05 --set steady.min_time=0.1
 cp "$out/w.good/restart.bin" "$out/w/restart.bin"
 expect_rc 0 wrun --out "$out/w" --resume
 

@@ -1,18 +1,19 @@
 #!/usr/bin/env bash
 # SIGTERM (and SIGINT, SIGHUP, SIGXFSZ) stop a run cleanly: the current step ends, restart.bin is written,
 # the exit code is 5; --resume then ends bit for bit where the uninterrupted run ends.
-# (restart.sh tests the same path deterministically; this one sends real signals, after
-# 0.3 s, so it exits with 77, "skipped", on a machine fast enough to finish first.)
+# (restart.sh tests the same path deterministically; this one sends real signals, once the run
+# has written its first probes.csv row, to a run of 3 s of simulated time: it exits with 77,
+# "skipped", only on a machine fast enough to finish that first.)
 source "$(dirname "$0")/common.sh" "$@"
 case_file="$here/small_dam_break.toml"
-run() { "$nappe" run "$case_file" --quiet --threads 2 --t-end 0.3 --checkpoint-every 10 "$@"; }
+run() { "$nappe" run "$case_file" --quiet --threads 2 --t-end 3 --checkpoint-every 10 "$@"; }
 for sig in TERM INT HUP XFSZ; do
   dir="$out/$sig"
   rc=0
   # setsid: a job of its own, so that SIGINT is not ignored as in a non-interactive background job.
-  setsid "$nappe" run "$case_file" --quiet --threads 2 --t-end 0.3 --checkpoint-every 10 --out "$dir" >"$out/$sig.log" 2>&1 &
+  setsid "$nappe" run "$case_file" --quiet --threads 2 --t-end 3 --checkpoint-every 10 --out "$dir" >"$out/$sig.log" 2>&1 &
   pid=$!
-  sleep 0.3
+  for _ in $(seq 600); do [ -s "$dir/probes.csv" ] && break; sleep 0.05; done  # the time loop has begun
   kill -s "$sig" "$pid" 2>/dev/null || true
   wait "$pid" || rc=$?
   cat "$out/$sig.log"
