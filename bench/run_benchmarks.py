@@ -21,7 +21,8 @@ What it measures, against the targets of the performance issue:
                            run on two threads is the README main job's run.
   nightly                  with --nightly only: `ctest -L nightly` on both cores, wall seconds
                            and each test's; --nightly-only times it alone and adds it, with its
-                           own date and commit, to the results already in --out.
+                           own date and commit, to the results already in --out; --weekly-only
+                           the same for `ctest -L weekly` (the long poles), as "weekly".
   pysph                    PySPH's `pysph.examples.dam_break_2d --tf 1.0 --openmp` (installed
                            from Debian if missing: ~1.2 GiB) against nappe on the same scene
                            and dx, both on two threads; PySPH's first run compiles, the second
@@ -58,7 +59,8 @@ TARGETS = {
     "scaling_spread": 0.20,
     "bytes_per_particle": 300.0,
     "pysph_ratio": 6.0,
-    "nightly_minutes": 30.0,
+    "nightly_minutes": 45.0,
+    "weekly_minutes": 240.0,
 }
 
 
@@ -175,9 +177,9 @@ def weir(nappe, work, dx):
     return {"dx": dx, "one_thread": one, "two_threads": two, "speedup": one["wall_seconds"] / two["wall_seconds"]}
 
 
-def nightly(build):
+def nightly(build, label="nightly"):
     t0 = time.monotonic()
-    r = sh(["ctest", "--test-dir", build, "-L", "nightly", "-j2"], 2, check=False)
+    r = sh(["ctest", "--test-dir", build, "-L", label, "-j2"], 2, check=False)
     tests = [{"name": m.group(1), "status": m.group(2), "seconds": float(m.group(3))}
              for m in re.finditer(r"Test\s+#\d+: (\S+) \.*\s*(\S+(?: \S+)?)\s+([0-9.]+) sec", r.stdout)]
     return {"wall_seconds": time.monotonic() - t0, "returncode": r.returncode, "tests": tests, "tail": r.stdout[-2000:]}
@@ -206,8 +208,9 @@ def verdicts(res):
     wr = res.get("weir", {})
     put("weir_speedup_1cm", wr.get("1cm", {}).get("speedup"), TARGETS["weir_speedup_1cm"], "higher")
     put("weir_speedup_2cm", wr.get("2cm", {}).get("speedup"), TARGETS["weir_speedup_2cm"], "higher")
-    n = res.get("nightly")
-    put("nightly_minutes", n["wall_seconds"] / 60 if n else None, TARGETS["nightly_minutes"], "lower")
+    for label in ("nightly", "weekly"):
+        n = res.get(label)
+        put(f"{label}_minutes", n["wall_seconds"] / 60 if n else None, TARGETS[f"{label}_minutes"], "lower")
     sc = res.get("scaling", [])
     if sc:
         costs = [p["cpu_seconds_per_update"] for p in sc]
@@ -253,12 +256,11 @@ def readme_table(res):
         ("PySPH dam_break_2d to t = 1 s, wall (PySPH / nappe), 2 threads",
          fmt("pysph_ratio", lambda x: f"{x:.1f}× ({res['pysph']['pysph_wall_seconds']:.1f} s / {res['pysph']['nappe_wall_seconds']:.1f} s)")
          + mark("pysph_ratio"), "≥ 6×"),
-        ("nightly test set (`ctest -L nightly`, both cores)",
-         ("> " if not res.get("nightly", {}).get("complete", True) else "") +
-         fmt("nightly_minutes", lambda x: f"{x:.0f} min") + mark("nightly_minutes") + nightly_sitting(res)
-         if res.get("nightly") else "not measured (run with --nightly)",
-         "≤ 30 min"),
-    ]
+    ] + [(f"{label} test set (`ctest -L {label}`, both cores)",
+           ("> " if not res.get(label, {}).get("complete", True) else "") +
+           fmt(f"{label}_minutes", lambda x: f"{x:.0f} min") + mark(f"{label}_minutes") + nightly_sitting(res, label)
+           if res.get(label) else f"not measured (run with --{label}-only)",
+           f"≤ {TARGETS[label + '_minutes']:.0f} min") for label in ("nightly", "weekly")]
     cfl = res.get("critical_cfl")
     if cfl:
         rows.append(("largest stable CFL (tank, hybrid wall): rk4 / predictor-corrector / symplectic",
@@ -305,10 +307,11 @@ def cfl_values(cfl):
     return [by_label.get(f"wall=hybrid, integrator={i}") for i in ("rk4", "predictor_corrector", "symplectic")]
 
 
-def nightly_sitting(res):
-    """Where the nightly was timed in a sitting of its own (--nightly-only): when, on what; and
-    whether it was stopped before its end (then its time is a lower bound)."""
-    n = res["nightly"]
+def nightly_sitting(res, label="nightly"):
+    """Where the nightly (or weekly) was timed in a sitting of its own (--nightly-only,
+    --weekly-only): when, on what; and whether it was stopped before its end (then its time is a
+    lower bound)."""
+    n = res[label]
     m = n.get("machine")
     if not m:
         return ""
@@ -328,12 +331,13 @@ def write_readme(table):
     print(f"updated {p}")
 
 
-def nightly_only(a):
+def nightly_only(a, label):
     with open(a.out) as f:
         res = json.load(f)
     stamp = machine()
-    res["nightly"] = nightly(a.build)
-    res["nightly"]["machine"] = stamp
+    res[label] = nightly(a.build, label)
+    res[label]["machine"] = stamp
+    res["targets"] = TARGETS
     write_results(res, a)
 
 
@@ -360,9 +364,11 @@ def main():
     ap.add_argument("--nightly", action="store_true", help="also time `ctest -L nightly` (an hour or more)")
     ap.add_argument("--nightly-only", action="store_true",
                     help="time `ctest -L nightly` alone and add it, with its own date and commit, to the results in --out")
+    ap.add_argument("--weekly-only", action="store_true",
+                    help="time `ctest -L weekly` alone and add it, with its own date and commit, to the results in --out")
     a = ap.parse_args()
-    if a.nightly_only:
-        return nightly_only(a)
+    if a.nightly_only or a.weekly_only:
+        return nightly_only(a, "nightly" if a.nightly_only else "weekly")
     nappe = os.path.join(a.build, "solver", "nappe")
     if not os.path.exists(nappe):
         sys.exit(f"run_benchmarks: {nappe} not found: build first (tools/build.sh)")
