@@ -12,9 +12,11 @@
 #              same inputs run once); a study whose case does not exist yet is skipped. The
 #              studies never run at the same time (they take both cores). Then nightly.report
 #              renders build/verification-report.pdf from them. Costs: see each study file;
-#              the whole nightly set took more than 78 min on the two cores on 2026-12-19
-#              (stopped with the tank's studies and the report to run; bench/results.json
-#              "nightly": the rating study 39 min, the three FV runs 17-25 min each).
+#              the nightly set (31 tests) took 35 min on the two cores on 2026-12-22 (two
+#              sittings, bench/results.json "nightly"; the longest: the fuzzer 13 min, the
+#              convergence and coarse rating studies 8 and 7 min). The long poles (over ~10
+#              minutes: the rating at h0/dx = 20, the tank at H/dx = 120, the three FV runs)
+#              carry `# ctest-label: weekly` or the weekly label and run in `ctest -L weekly`.
 add_test(NAME report_smoke
          COMMAND ${CMAKE_COMMAND} -DNAPPE=$<TARGET_FILE:nappe> -DPYTHON=${NAPPE_PYTHON}
                  -DSOURCE=${CMAKE_SOURCE_DIR} -DBUILD=${CMAKE_BINARY_DIR}
@@ -33,6 +35,7 @@ foreach(f ${NAPPE_STUDY_FILES})
   # A study over ~10 minutes on the two cores is a long pole: `# ctest-label: weekly` in its file
   # moves it to the weekly set (ctest -L weekly), named weekly.<case>.<study>.
   set(_label nightly)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f})  # its label and timeout lines
   file(STRINGS ${f} _label_line REGEX "^# ctest-label: (nightly|weekly)$")
   if(_label_line)
     string(REGEX REPLACE "^# ctest-label: " "" _label "${_label_line}")
