@@ -254,10 +254,89 @@ void map_cells(const Case& c, const TaitEOS& eos, Scene& s) {
 // interface layer only); of both only the points that a fluid particle in a cell the fluid can
 // reach has within a kernel support (that cell's centre within support + dx: the particle can
 // stand up to dx/sqrt(2) from it). `used`: the lattice points the fluid took.
+// The outward normal of the edge of `p` nearest to (x, y); the mean of the nearest edges' where
+// two are equally near (a corner's bisector).
+Vec2 nearest_edge_normal(const Polygon& p, double x, double y, double tol) {
+  double best = kInf;
+  const std::size_t m = p.v.size();
+  for (std::size_t k = 0; k < m; ++k) best = std::min(best, segment_distance({x, y}, p.v[k], p.v[(k + 1) % m]));
+  double nx = 0, ny = 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    const Vec2& a = p.v[k];
+    const Vec2& b = p.v[(k + 1) % m];
+    const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
+    if (len <= 0 || segment_distance({x, y}, a, b) > best + tol) continue;
+    nx += (b[1] - a[1]) / len;  // counter-clockwise: outward
+    ny += -(b[0] - a[0]) / len;
+  }
+  const double nn = std::hypot(nx, ny);
+  return nn > 0 ? Vec2{nx / nn, ny / nn} : Vec2{0.0, 0.0};
+}
+
+// Walls with their layers half a spacing inside the surface (discretisation.walls_half_inside;
+// Adami, Hu & Adams 2012), for a lattice whose lines run half a spacing off the surfaces
+// (discretisation.lattice_origin): the lattice points inside a solid of which a fluid particle
+// in a reachable cell has one within a kernel support; the interface layer those less than dx
+// deep, with the outward normal of their nearest edge (a corner's: the mean of its two edges');
+// the dummy layers those less than (1 + dummy layers) dx deep, with the normal of their nearest
+// interface point (as add_walls's). The fluid then stands dx/2 off the surface, its cells
+// ending on it.
+void add_walls_half_inside(const Case& c, Scene& s, std::unordered_map<long long, char>& used) {
+  const double dx = c.dx, ox = c.lattice_origin[0], oy = c.lattice_origin[1];
+  const double reach = s.support + dx;
+  s.dummy_layers = !c.wall->dummy_layers ? 0 : static_cast<int>(std::ceil((s.support - dx) / dx - 1e-9));
+  const double depth = (s.dummy_layers + 1) * dx;
+  struct Point {
+    double x, y, d, nx, ny;
+  };
+  std::vector<Point> iface, dummies;
+  for (const auto& poly : s.solids) {
+    double x0, y0, x1, y1;
+    poly.bounds(x0, y0, x1, y1);
+    const long i0 = static_cast<long>(std::floor((x0 - ox) / dx)), i1 = static_cast<long>(std::ceil((x1 - ox) / dx));
+    const long j0 = static_cast<long>(std::floor((y0 - oy) / dx)), j1 = static_cast<long>(std::ceil((y1 - oy) / dx));
+    for (long j = j0; j <= j1; ++j)
+      for (long i = i0; i <= i1; ++i) {
+        const double x = ox + i * dx, y = oy + j * dx;
+        if (!poly.contains(x, y) || s.outside_strip(x)) continue;
+        const double d = poly.distance_to_boundary(x, y);
+        if (d >= depth * (1 - 1e-9) || !s.cells.reached_within(x, y, reach)) continue;
+        const long long k = (static_cast<long long>(i) << 32) ^ (j & 0xffffffffLL);
+        if (used.count(k)) continue;  // two solids overlap here: one particle
+        used[k] = 1;
+        const Vec2 n = d < dx ? nearest_edge_normal(poly, x, y, 1e-9 * dx) : Vec2{0.0, 0.0};
+        (d < dx ? iface : dummies).push_back({x, y, d, n[0], n[1]});
+      }
+  }
+  std::vector<double> ix, iy;
+  PointHash hash(dx);
+  for (std::size_t k = 0; k < iface.size(); ++k) {
+    ix.push_back(iface[k].x);
+    iy.push_back(iface[k].y);
+    hash.insert(iface[k].x, iface[k].y, k);
+  }
+  Particles& ps = s.particles;
+  for (const Point& q : iface) ps.add(Kind::wall_interface, q.x, q.y, 0, 0, c.rho0, c.rho0 * dx * dx, q.nx, q.ny);
+  for (const Point& q : dummies) {
+    const std::size_t near = hash.nearest(q.x, q.y, depth, ix, iy);
+    if (near == PointHash::npos) continue;  // no wet surface within the kernel's reach
+    ps.add(Kind::wall_dummy, q.x, q.y, 0, 0, c.rho0, c.rho0 * dx * dx, iface[near].nx, iface[near].ny);
+  }
+}
+
 void add_walls(const Case& c, const TaitEOS& eos, Scene& s, std::unordered_map<long long, char>& used) {
   const double dx = c.dx, ox = c.lattice_origin[0], oy = c.lattice_origin[1];
   const double reach = s.support + dx;
   Particles& ps = s.particles;
+  if (c.walls_half_inside) {
+    if (c.wall->evolving_density)
+      throw CaseError(
+          fmt::format("{}: key 'discretisation.walls_half_inside': the {} wall's density evolves from "
+                      "a hydrostatic start that this layout does not set; use it with a wall whose "
+                      "density does not (hybrid, dummy, penetration, lennard_jones) or set it false",
+                      c.source_path, c.wall->name));
+    return add_walls_half_inside(c, s, used);
+  }
   if (!s.solids.empty()) {
     std::vector<WallPoint> iface;
     for (const WallPoint& q : interface_layer(s, dx))
@@ -353,7 +432,7 @@ std::vector<std::array<double, 2>> water_lattice_points(const Case& c, const Sce
         overlap += dx * dx;
         continue;
       }
-      if (s.distance_to_solid(x, y) < dx * (1 - 1e-6)) continue;
+      if (s.distance_to_solid(x, y) < (c.walls_half_inside ? 0.5 : 1.0) * dx * (1 - 1e-6)) continue;
       const long long k = (static_cast<long long>(i) << 32) ^ (j & 0xffffffffLL);
       if (used.count(k)) continue;
       used[k] = 1;

@@ -105,6 +105,7 @@ struct Case {
   KernelKind kernel{};     // the first of KernelShapes
   double h_over_dx = 0.0;  // 0: the kernel's default
   std::array<double, 2> lattice_origin{0.0, 0.0};
+  bool walls_half_inside = false;  // wall layers at dx/2, 3dx/2, ... inside the surface (Adami 2012), not on it
   bool kernel_table = true;
   double neighbour_skin = 0.5;  // in h: neighbour lists reach support + skin (rebuilt when a particle moved skin/2)
   // [scheme] (the registries' defaults; case_file sets them)
