@@ -13,8 +13,8 @@ namespace nappe {
 // in a reachable cell has one within a kernel support; the interface layer those less than dx
 // deep, with the outward normal of their nearest edge (a corner's: the mean of its two edges');
 // the dummy layers those less than (1 + dummy layers) dx deep, with the normal of their nearest
-// interface point (as the first layout's, geometry/scene.cpp). The fluid then stands dx/2 off the surface, its cells
-// ending on it.
+// interface point (as the first layout's, geometry/scene.cpp). The fluid then stands dx/2 off
+// the surface, its cells ending on it.
 // `used`: the lattice points taken (by the fluid, then by these walls).
 void add_walls_half_inside(const Case& c, Scene& s, std::unordered_map<long long, char>& used);
 
