@@ -211,6 +211,8 @@ def verdicts(res):
     for label in ("nightly", "weekly"):
         n = res.get(label)
         put(f"{label}_minutes", n["wall_seconds"] / 60 if n else None, TARGETS[f"{label}_minutes"], "lower")
+        if n and not sitting_whole(n):  # a lower bound with a failure in it is not a target met
+            v[f"{label}_minutes"]["met"] = False
     sc = res.get("scaling", [])
     if sc:
         costs = [p["cpu_seconds_per_update"] for p in sc]
@@ -257,7 +259,7 @@ def readme_table(res):
          fmt("pysph_ratio", lambda x: f"{x:.1f}× ({res['pysph']['pysph_wall_seconds']:.1f} s / {res['pysph']['nappe_wall_seconds']:.1f} s)")
          + mark("pysph_ratio"), "≥ 6×"),
     ] + [(f"{label} test set (`ctest -L {label}`, both cores)",
-           ("> " if not res.get(label, {}).get("complete", True) else "") +
+           ("> " if not sitting_whole(res.get(label, {})) else "") +
            fmt(f"{label}_minutes", lambda x: f"{x:.0f} min") + mark(f"{label}_minutes") + nightly_sitting(res, label)
            if res.get(label) else f"not measured (run with --{label}-only)",
            f"≤ {TARGETS[label + '_minutes']:.0f} min") for label in ("nightly", "weekly")]
@@ -307,6 +309,13 @@ def cfl_values(cfl):
     return [by_label.get(f"wall=hybrid, integrator={i}") for i in ("rk4", "predictor_corrector", "symplectic")]
 
 
+def sitting_whole(n):
+    """Whether a sitting (res["nightly"] or res["weekly"]) ran every test to its end, none
+    failed and none was stopped by hand (its "stopped" entry says which and why)."""
+    failed = any(t["status"] != "Passed" for t in n.get("tests", []))
+    return n.get("complete", True) and not n.get("stopped") and not failed
+
+
 def nightly_sitting(res, label="nightly"):
     """Where the nightly (or weekly) was timed in a sitting of its own (--nightly-only,
     --weekly-only): when, on what; and whether it was stopped before its end (then its time is a
@@ -317,6 +326,8 @@ def nightly_sitting(res, label="nightly"):
         return ""
     failed = sum(1 for t in n.get("tests", []) if t["status"] != "Passed")
     stopped = "" if n.get("complete", True) else f", stopped with {n['tests_not_run']} of {n['tests_total']} tests not run: a lower bound"
+    if n.get("stopped"):
+        stopped += f"; stopped by hand: {n['stopped']}"
     return f" (its own sitting: {m['date'][:16].replace('T', ' ')}, commit {m['commit']}, {failed} failed{stopped})"
 
 
