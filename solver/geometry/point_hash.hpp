@@ -8,7 +8,6 @@
 
 namespace nappe {
 
-// A hash of points by cell, for nearest-point queries during scene building.
 class PointHash {
  public:
   explicit PointHash(double cell) : cell_(cell) {}

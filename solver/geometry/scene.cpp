@@ -298,8 +298,9 @@ std::array<double, 4> bounding_domain(const Case& c, const Scene& s) {
 }
 
 // The fluid's lattice points of water region r: inside it, at least dx from every solid
-// surface, and not taken by an earlier region (`used`, which they join). Refuses a region that
-// lies outside the domain box, overlaps a solid or holds no point.
+// surface (dx/2 with discretisation.walls_half_inside), and not taken by an earlier region
+// (`used`, which they join). Refuses a region that lies outside the domain box, overlaps a
+// solid or holds no point.
 std::vector<std::array<double, 2>> water_lattice_points(const Case& c, const Scene& s, std::size_t r,
                                                         std::unordered_map<long long, char>& used) {
   const WaterRegion& w = c.water[r];
@@ -391,7 +392,7 @@ Scene build_scene(const Case& c, const TaitEOS& eos) {
   s.domain = c.domain_auto ? bounding_domain(c, s) : c.domain;
   s.periodic_x = c.periodic_x;
   check_extents(c, s);
-  // Fluid: lattice points inside each water region, at least dx from every solid surface.
+  // Fluid: lattice points inside each water region, at least dx (or dx/2) from every solid surface.
   std::unordered_map<long long, char> used;  // the lattice points the fluid took (add_walls)
   for (std::size_t r = 0; r < c.water.size(); ++r) {
     const std::vector<std::array<double, 2>> pts = water_lattice_points(c, s, r, used);
