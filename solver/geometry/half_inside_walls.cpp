@@ -61,17 +61,11 @@ void add_walls_half_inside(const Case& c, Scene& s, std::unordered_map<long long
         (d < dx ? iface : dummies).push_back({x, y, d, n[0], n[1]});
       }
   }
-  std::vector<double> ix, iy;
-  PointHash hash(dx);
-  for (std::size_t k = 0; k < iface.size(); ++k) {
-    ix.push_back(iface[k].x);
-    iy.push_back(iface[k].y);
-    hash.insert(iface[k].x, iface[k].y, k);
-  }
+  const PointIndex index(iface, dx);
   Particles& ps = s.particles;
   for (const Point& q : iface) ps.add(Kind::wall_interface, q.x, q.y, 0, 0, c.rho0, c.rho0 * dx * dx, q.nx, q.ny);
   for (const Point& q : dummies) {
-    const std::size_t near = hash.nearest(q.x, q.y, depth, ix, iy);
+    const std::size_t near = index.nearest(q.x, q.y, depth);
     if (near == PointHash::npos) continue;  // no wet surface within the kernel's reach
     ps.add(Kind::wall_dummy, q.x, q.y, 0, 0, c.rho0, c.rho0 * dx * dx, iface[near].nx, iface[near].ny);
   }

@@ -42,4 +42,19 @@ class PointHash {
   std::unordered_map<long long, std::vector<std::size_t>> map_;
 };
 
+// A fixed set of points (anything with .x and .y) and their hash, for nearest-point queries.
+struct PointIndex {
+  std::vector<double> xs, ys;
+  PointHash hash;
+  template <class Points> PointIndex(const Points& pts, double cell) : hash(cell) {
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      xs.push_back(pts[k].x);
+      ys.push_back(pts[k].y);
+      hash.insert(pts[k].x, pts[k].y, k);
+    }
+  }
+  // Index of the nearest point within radius, or PointHash::npos.
+  std::size_t nearest(double x, double y, double radius) const { return hash.nearest(x, y, radius, xs, ys); }
+};
+
 }  // namespace nappe

@@ -238,13 +238,7 @@ void add_walls(const Case& c, const TaitEOS& eos, Scene& s, std::unordered_map<l
     std::vector<WallPoint> iface;
     for (const WallPoint& q : interface_layer(s, dx))
       if (s.cells.reached_within(q.x, q.y, reach)) iface.push_back(q);
-    std::vector<double> ix, iy;
-    PointHash hash(dx);
-    for (std::size_t k = 0; k < iface.size(); ++k) {
-      ix.push_back(iface[k].x);
-      iy.push_back(iface[k].y);
-      hash.insert(iface[k].x, iface[k].y, k);
-    }
+    const PointIndex index(iface, dx);
     auto wall_rho = [&](double x, double y) {
       if (!c.wall->evolving_density) return c.rho0;
       return dynamic_wall_initial_density(eos, c.rho0, c.gravity, eta_for_wall(c, s, x, y), y);
@@ -270,9 +264,9 @@ void add_walls(const Case& c, const TaitEOS& eos, Scene& s, std::unordered_map<l
             if (!poly.contains(x, y) || s.outside_strip(x)) continue;
             const long long k = (static_cast<long long>(i) << 32) ^ (j & 0xffffffffLL);
             if (used.count(k)) continue;  // two solids overlap here: one particle
-            const std::size_t near = hash.nearest(x, y, depth, ix, iy);
+            const std::size_t near = index.nearest(x, y, depth);
             if (near == PointHash::npos) continue;  // deeper than the kernel reaches
-            const double d = std::hypot(ix[near] - x, iy[near] - y);
+            const double d = std::hypot(index.xs[near] - x, index.ys[near] - y);
             if (d < 0.5 * dx * (1 - 1e-9)) continue;  // the interface layer stands here
             if (!s.cells.reached_within(x, y, reach)) continue;
             used[k] = 1;
