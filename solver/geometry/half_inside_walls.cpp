@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "geometry/lattice.hpp"
 #include "geometry/point_hash.hpp"
 #include "walls/wall_model.hpp"
 
@@ -37,37 +38,34 @@ Vec2 nearest_edge_normal(const Polygon& p, double x, double y, double tol) {
 void add_walls_half_inside(const Case& c, Scene& s, std::unordered_map<long long, char>& used) {
   const double dx = c.dx, ox = c.lattice_origin[0], oy = c.lattice_origin[1];
   const double reach = s.support + dx;
-  s.dummy_layers = !c.wall->dummy_layers ? 0 : static_cast<int>(std::ceil((s.support - dx) / dx - 1e-9));
   const double depth = (s.dummy_layers + 1) * dx;
   struct Point {
-    double x, y, d, nx, ny;
+    double x, y, nx, ny;
   };
-  std::vector<Point> iface, dummies;
-  for (const auto& poly : s.solids) {
-    double x0, y0, x1, y1;
-    poly.bounds(x0, y0, x1, y1);
-    const long i0 = static_cast<long>(std::floor((x0 - ox) / dx)), i1 = static_cast<long>(std::ceil((x1 - ox) / dx));
-    const long j0 = static_cast<long>(std::floor((y0 - oy) / dx)), j1 = static_cast<long>(std::ceil((y1 - oy) / dx));
-    for (long j = j0; j <= j1; ++j)
-      for (long i = i0; i <= i1; ++i) {
-        const double x = ox + i * dx, y = oy + j * dx;
-        if (!poly.contains(x, y) || s.outside_strip(x)) continue;
-        const double d = poly.distance_to_boundary(x, y);
-        if (d >= depth * (1 - 1e-9) || !s.cells.reached_within(x, y, reach)) continue;
-        const long long k = (static_cast<long long>(i) << 32) ^ (j & 0xffffffffLL);
-        if (used.count(k)) continue;  // two solids overlap here: one particle
-        used[k] = 1;
-        const Vec2 n = d < dx ? nearest_edge_normal(poly, x, y, 1e-9 * dx) : Vec2{0.0, 0.0};
-        (d < dx ? iface : dummies).push_back({x, y, d, n[0], n[1]});
+  std::vector<Point> iface;
+  std::vector<Vec2> dummies;
+  for (const auto& poly : s.solids)
+    for_each_lattice_point_around(poly, ox, oy, dx, [&](long i, long j, double x, double y) {
+      if (!poly.contains(x, y) || s.outside_strip(x)) return;
+      const double d = poly.distance_to_boundary(x, y);
+      if (d >= depth * (1 - 1e-9) || !s.cells.reached_within(x, y, reach)) return;
+      const long long k = lattice_key(i, j);
+      if (used.count(k)) return;  // two solids overlap here: one particle
+      used[k] = 1;
+      if (d >= dx) {
+        dummies.push_back({x, y});
+        return;
       }
-  }
+      const Vec2 n = nearest_edge_normal(poly, x, y, 1e-9 * dx);
+      iface.push_back({x, y, n[0], n[1]});
+    });
   const PointIndex index(iface, dx);
   Particles& ps = s.particles;
   for (const Point& q : iface) ps.add(Kind::wall_interface, q.x, q.y, 0, 0, c.rho0, c.rho0 * dx * dx, q.nx, q.ny);
-  for (const Point& q : dummies) {
-    const std::size_t near = index.nearest(q.x, q.y, depth);
+  for (const Vec2& q : dummies) {
+    const std::size_t near = index.nearest(q[0], q[1], depth);
     if (near == PointHash::npos) continue;  // no wet surface within the kernel's reach
-    ps.add(Kind::wall_dummy, q.x, q.y, 0, 0, c.rho0, c.rho0 * dx * dx, iface[near].nx, iface[near].ny);
+    ps.add(Kind::wall_dummy, q[0], q[1], 0, 0, c.rho0, c.rho0 * dx * dx, iface[near].nx, iface[near].ny);
   }
 }
 

@@ -15,7 +15,8 @@ namespace nappe {
 // the dummy layers those less than (1 + dummy layers) dx deep, with the normal of their nearest
 // interface point (as the first layout's, geometry/scene.cpp). The fluid then stands dx/2 off
 // the surface, its cells ending on it.
-// `used`: the lattice points taken (by the fluid, then by these walls).
+// `used`: the lattice points taken (by the fluid, then by these walls); s.dummy_layers: set by
+// the caller (geometry/scene.cpp's add_walls).
 void add_walls_half_inside(const Case& c, Scene& s, std::unordered_map<long long, char>& used);
 
 }  // namespace nappe

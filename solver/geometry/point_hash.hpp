@@ -6,6 +6,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "geometry/lattice.hpp"
+
 namespace nappe {
 
 class PointHash {
@@ -37,7 +39,7 @@ class PointHash {
 
  private:
   long ix(double v) const { return static_cast<long>(std::floor(v / cell_)); }
-  static long long key(long a, long b) { return (static_cast<long long>(a) << 32) ^ (b & 0xffffffffLL); }
+  static long long key(long a, long b) { return lattice_key(a, b); }
   double cell_;
   std::unordered_map<long long, std::vector<std::size_t>> map_;
 };

@@ -9,6 +9,7 @@
 
 #include "boundaries/open_boundary.hpp"
 #include "geometry/half_inside_walls.hpp"
+#include "geometry/lattice.hpp"
 #include "geometry/point_hash.hpp"
 #include "model/case_error.hpp"
 #include "walls/dynamic_crespo2007.hpp"
@@ -222,59 +223,46 @@ void map_cells(const Case& c, const TaitEOS& eos, Scene& s) {
 // reach has within a kernel support (that cell's centre within support + dx: the particle can
 // stand up to dx/sqrt(2) from it). `used`: the lattice points the fluid took.
 void add_walls(const Case& c, const TaitEOS& eos, Scene& s, std::unordered_map<long long, char>& used) {
+  if (c.walls_half_inside && c.wall->evolving_density)
+    throw CaseError(
+        fmt::format("{}: key 'discretisation.walls_half_inside': the {} wall's density evolves from "
+                    "a hydrostatic start that this layout does not set; use it with a wall whose "
+                    "density does not (hybrid, dummy, penetration, lennard_jones) or set it false",
+                    c.source_path, c.wall->name));
+  if (s.solids.empty()) return;
   const double dx = c.dx, ox = c.lattice_origin[0], oy = c.lattice_origin[1];
   const double reach = s.support + dx;
+  s.dummy_layers = !c.wall->dummy_layers ? 0 : static_cast<int>(std::ceil((s.support - dx) / dx - 1e-9));
+  if (c.walls_half_inside) return add_walls_half_inside(c, s, used);
   Particles& ps = s.particles;
-  if (c.walls_half_inside) {
-    if (c.wall->evolving_density)
-      throw CaseError(
-          fmt::format("{}: key 'discretisation.walls_half_inside': the {} wall's density evolves from "
-                      "a hydrostatic start that this layout does not set; use it with a wall whose "
-                      "density does not (hybrid, dummy, penetration, lennard_jones) or set it false",
-                      c.source_path, c.wall->name));
-    return add_walls_half_inside(c, s, used);
+  std::vector<WallPoint> iface;
+  for (const WallPoint& q : interface_layer(s, dx))
+    if (s.cells.reached_within(q.x, q.y, reach)) iface.push_back(q);
+  const PointIndex index(iface, dx);
+  auto wall_rho = [&](double x, double y) {
+    if (!c.wall->evolving_density) return c.rho0;
+    return dynamic_wall_initial_density(eos, c.rho0, c.gravity, eta_for_wall(c, s, x, y), y);
+  };
+  for (const auto& q : iface) {
+    if (s.outside_strip(q.x)) continue;  // a periodic x: the strip's points only
+    const double rho = wall_rho(q.x, q.y);
+    ps.add(Kind::wall_interface, q.x, q.y, 0, 0, rho, c.rho0 * dx * dx, q.nx, q.ny);
   }
-  if (!s.solids.empty()) {
-    std::vector<WallPoint> iface;
-    for (const WallPoint& q : interface_layer(s, dx))
-      if (s.cells.reached_within(q.x, q.y, reach)) iface.push_back(q);
-    const PointIndex index(iface, dx);
-    auto wall_rho = [&](double x, double y) {
-      if (!c.wall->evolving_density) return c.rho0;
-      return dynamic_wall_initial_density(eos, c.rho0, c.gravity, eta_for_wall(c, s, x, y), y);
-    };
-    for (const auto& q : iface) {
-      if (s.outside_strip(q.x)) continue;  // a periodic x: the strip's points only
-      const double rho = wall_rho(q.x, q.y);
-      ps.add(Kind::wall_interface, q.x, q.y, 0, 0, rho, c.rho0 * dx * dx, q.nx, q.ny);
-    }
-    s.dummy_layers = !c.wall->dummy_layers ? 0 : static_cast<int>(std::ceil((s.support - dx) / dx - 1e-9));
-    if (s.dummy_layers > 0) {
-      const double depth = (s.dummy_layers + 0.5) * dx;
-      for (const auto& poly : s.solids) {
-        double x0, y0, x1, y1;
-        poly.bounds(x0, y0, x1, y1);
-        const long i0 = static_cast<long>(std::floor((x0 - ox) / dx)),
-                   i1 = static_cast<long>(std::ceil((x1 - ox) / dx));
-        const long j0 = static_cast<long>(std::floor((y0 - oy) / dx)),
-                   j1 = static_cast<long>(std::ceil((y1 - oy) / dx));
-        for (long j = j0; j <= j1; ++j)
-          for (long i = i0; i <= i1; ++i) {
-            const double x = ox + i * dx, y = oy + j * dx;
-            if (!poly.contains(x, y) || s.outside_strip(x)) continue;
-            const long long k = (static_cast<long long>(i) << 32) ^ (j & 0xffffffffLL);
-            if (used.count(k)) continue;  // two solids overlap here: one particle
-            const std::size_t near = index.nearest(x, y, depth);
-            if (near == PointHash::npos) continue;  // deeper than the kernel reaches
-            const double d = std::hypot(index.xs[near] - x, index.ys[near] - y);
-            if (d < 0.5 * dx * (1 - 1e-9)) continue;  // the interface layer stands here
-            if (!s.cells.reached_within(x, y, reach)) continue;
-            used[k] = 1;
-            ps.add(Kind::wall_dummy, x, y, 0, 0, wall_rho(x, y), c.rho0 * dx * dx, iface[near].nx, iface[near].ny);
-          }
-      }
-    }
-  }
+  if (s.dummy_layers == 0) return;
+  const double depth = (s.dummy_layers + 0.5) * dx;
+  for (const auto& poly : s.solids)
+    for_each_lattice_point_around(poly, ox, oy, dx, [&](long i, long j, double x, double y) {
+      if (!poly.contains(x, y) || s.outside_strip(x)) return;
+      const long long k = lattice_key(i, j);
+      if (used.count(k)) return;  // two solids overlap here: one particle
+      const std::size_t near = index.nearest(x, y, depth);
+      if (near == PointHash::npos) return;  // deeper than the kernel reaches
+      const double d = std::hypot(index.xs[near] - x, index.ys[near] - y);
+      if (d < 0.5 * dx * (1 - 1e-9)) return;  // the interface layer stands here
+      if (!s.cells.reached_within(x, y, reach)) return;
+      used[k] = 1;
+      ps.add(Kind::wall_dummy, x, y, 0, 0, wall_rho(x, y), c.rho0 * dx * dx, iface[near].nx, iface[near].ny);
+    });
 }
 
 // The domain box when the case gives none: the bounding box of the solids, the water and the
@@ -325,7 +313,7 @@ std::vector<std::array<double, 2>> water_lattice_points(const Case& c, const Sce
         continue;
       }
       if (s.distance_to_solid(x, y) < (c.walls_half_inside ? 0.5 : 1.0) * dx * (1 - 1e-6)) continue;
-      const long long k = (static_cast<long long>(i) << 32) ^ (j & 0xffffffffLL);
+      const long long k = lattice_key(i, j);
       if (used.count(k)) continue;
       used[k] = 1;
       pts.push_back({x, y});

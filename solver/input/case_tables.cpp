@@ -63,9 +63,9 @@ void read_discretisation(Reader& r, const toml::table& root, Case& c) {
                 "a point of the particle lattice (fluid and dummy layers lie on it)");
   c.lattice_origin = {origin[0], origin[1]};
   r.boolean(di, "discretisation.", "walls_half_inside", c.walls_half_inside,
-            "wall particles on the lattice shifted by dx/2, their first layer dx/2 inside the surface (Adami et al. "
-            "2012), so that the fluid's volume ends at the drawn surface; false: the interface layer on the surface "
-            "(the paper's)");
+            "wall layers dx/2, 3dx/2, ... inside the surface and the fluid dx/2 off it (Adami et al. 2012), so that "
+            "the fluid's cells end on the drawn surface; needs a lattice_origin whose lattice lines run dx/2 off the "
+            "surfaces; false: the interface layer on the surface, the fluid dx off it (the paper's)");
   r.reject_unknown(di, "discretisation.", r.allowed_under("discretisation."));
   // A kernel reaching less than 1.5 dx sees no lattice neighbour (and would make the
   // neighbour grid's cells tiny, the grid huge).
