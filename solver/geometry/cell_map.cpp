@@ -90,7 +90,7 @@ bool CellMap::inside_solid(const std::vector<Polygon> &solids, double x, double 
   return false;
 }
 
-bool CellMap::reached_within(double x, double y, double radius) const {
+bool CellMap::reached_within(double x, double y, double radius, const Vec2 &n, double ahead) const {
   if (!built()) return true;
   const long r = static_cast<long>(std::ceil(radius / dx_));
   const double fi = std::floor((x - x0_) / dx_ + 0.5), fj = std::floor((y - y0_) / dx_ + 0.5);
@@ -98,7 +98,9 @@ bool CellMap::reached_within(double x, double y, double radius) const {
   for (long j = std::max(0L, cj - r); j <= std::min(ny_ - 1, cj + r); ++j)
     for (long i = std::max(0L, ci - r); i <= std::min(nx_ - 1, ci + r); ++i) {
       const double ddx = x0_ + i * dx_ - x, ddy = y0_ + j * dx_ - y;
-      if (reached_[static_cast<std::size_t>(j * nx_ + i)] && ddx * ddx + ddy * ddy <= radius * radius) return true;
+      if (reached_[static_cast<std::size_t>(j * nx_ + i)] && ddx * ddx + ddy * ddy <= radius * radius &&
+          ddx * n[0] + ddy * n[1] > ahead)
+        return true;
     }
   return false;
 }

@@ -22,6 +22,7 @@
 // every cell then answers "boundary" and "reached", and the scene is modelled
 // as before (every face has walls).
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "model/polygon.hpp"
@@ -41,8 +42,10 @@ class CellMap {
   // Whether (x, y) lies strictly inside a solid; asks the polygons only in
   // boundary cells.
   bool inside_solid(const std::vector<Polygon> &solids, double x, double y) const;
-  // Whether a reached cell's centre lies within `radius` of (x, y).
-  bool reached_within(double x, double y, double radius) const;
+  // Whether a reached cell's centre c lies within `radius` of (x, y), and ahead of it along n:
+  // (c - (x, y)).n > ahead (any where ahead is -infinity).
+  bool reached_within(double x, double y, double radius, const Vec2 &n = {0.0, 0.0},
+                      double ahead = -std::numeric_limits<double>::infinity()) const;
   std::size_t reached_cells() const { return n_reached_; }
 
  private:

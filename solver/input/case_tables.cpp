@@ -64,8 +64,10 @@ void read_discretisation(Reader& r, const toml::table& root, Case& c) {
   c.lattice_origin = {origin[0], origin[1]};
   r.boolean(di, "discretisation.", "walls_half_inside", c.walls_half_inside,
             "wall layers dx/2, 3dx/2, ... inside the surface and the fluid dx/2 off it (Adami et al. 2012), so that "
-            "the fluid's cells end on the drawn surface; needs a lattice_origin whose lattice lines run dx/2 off the "
-            "surfaces; false: the interface layer on the surface, the fluid dx off it (the paper's)");
+            "the fluid's cells end on the drawn surface; each face of a solid thinner than the layers gets them to the "
+            "kernel's depth, and viscous walls take Adami's extrapolated velocity; needs a lattice_origin whose "
+            "lattice lines run dx/2 off the surfaces; false: the interface layer on the surface, the fluid dx off it "
+            "(the paper's)");
   r.reject_unknown(di, "discretisation.", r.allowed_under("discretisation."));
   // A kernel reaching less than 1.5 dx sees no lattice neighbour (and would make the
   // neighbour grid's cells tiny, the grid huge).

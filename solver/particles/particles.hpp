@@ -26,6 +26,11 @@ struct Particles : ParticleState {
   std::vector<double> m;       // mass
   std::vector<double> p;       // pressure (EOS for fluid, Adami for walls)
   std::vector<double> nx, ny;  // wall: outward surface normal; fluid: 0
+  // wall: how much farther in front of it along n a fluid particle must stand to see it (m):
+  // fluid a sees wall j where (x_a - x_j).n_j > gate_shift_j - wall_gate (physics/scheme.hpp).
+  // 0 but for a thin solid's layers beyond its far face in the half-inside layout, where it is
+  // the particle's depth behind its surface (geometry/half_inside_walls.cpp); fluid: 0.
+  std::vector<double> gate_shift;
   std::vector<Kind> kind;
   std::vector<std::uint32_t> id;         // stable identity across re-sorting
   std::vector<std::uint8_t> penetrated;  // fluid: has ever been found inside a solid
@@ -34,7 +39,7 @@ struct Particles : ParticleState {
   std::size_t size() const { return x.size(); }
 
   void add(Kind k, double x_, double y_, double u_, double v_, double rho_, double m_, double nx_ = 0.0,
-           double ny_ = 0.0);
+           double ny_ = 0.0, double gate_shift_ = 0.0);
 
   // Appends a fluid particle with the given identity and zone (an open boundary's new buffer
   // particle); returns its index.
@@ -78,6 +83,7 @@ inline constexpr std::tuple kOtherFields{
     ParticleField<double>{"p", &Particles::p},
     ParticleField<double>{"nx", &Particles::nx},
     ParticleField<double>{"ny", &Particles::ny},
+    ParticleField<double>{"gate_shift", &Particles::gate_shift},
     ParticleField<Kind>{"kind", &Particles::kind},
     ParticleField<std::uint32_t>{"id", &Particles::id},
     ParticleField<std::uint8_t>{"penetrated", &Particles::penetrated},
@@ -97,7 +103,7 @@ template <class P, class Fn> void for_each_field(P& ps, Fn&& fn) {
 // Appends one particle to every field: the values given, 0 in the others (pressure,
 // penetrated, zone), its index as its identity.
 inline void Particles::add(Kind k, double x_, double y_, double u_, double v_, double rho_, double m_, double nx_,
-                           double ny_) {
+                           double ny_, double gate_shift_) {
   const std::size_t i = size();
   for_each_field(*this, [](const char*, auto& f) { f.emplace_back(); });
   x[i] = x_;
@@ -108,6 +114,7 @@ inline void Particles::add(Kind k, double x_, double y_, double u_, double v_, d
   m[i] = m_;
   nx[i] = nx_;
   ny[i] = ny_;
+  gate_shift[i] = gate_shift_;
   kind[i] = k;
   id[i] = static_cast<std::uint32_t>(i);
 }

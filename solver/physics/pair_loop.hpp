@@ -10,7 +10,7 @@
 //     static constexpr bool evolves;         // wall density follows continuity, p = Tait (dynamic)
 //     static constexpr bool computes_state;  // the wall's p, rho come from its own pass (wall_state)
 //     template <class K> static void wall_state(Particles&, const NeighbourGrid&, const K& kernel,
-//                                               const SchemeParams&, const TaitEOS&, const std::vector<double>& V);
+//                                               const SchemeParams&, const TaitEOS&, StageFields&);
 //     explicit MyWall(const SchemeParams&);
 //     void contact(Kind kind_j, double r2, double dx, double dy, PairSums& s) const;  // its extra force
 //   };
@@ -45,7 +45,7 @@ void stage_fields(Particles& ps, const NeighbourGrid& grid, const K& kern, const
   });
   if constexpr (Wall::computes_state) {
     const PhaseScope phase(Phase::wall_pressure);
-    Wall::wall_state(ps, grid, kern, sp, eos, sf.V);
+    Wall::wall_state(ps, grid, kern, sp, eos, sf);
   }
   parallel_for(n, [&](std::size_t i) {
     if (Wall::computes_state && ps.kind[i] != Kind::fluid) sf.V[i] = ps.m[i] / ps.rho[i];
@@ -79,13 +79,16 @@ struct PairSums {
   double div = 0.0, diff = 0.0, ax = 0.0, ay = 0.0;
 };
 
-// The arrays the pair loop reads.
+// The arrays the pair loop reads. u_visc, v_visc: a wall particle's velocity in the laminar
+// viscosity, its extrapolated one (StageFields::wall_u) where the wall computed it, else its own.
 struct PairArrays {
-  const double *x, *y, *u, *v, *rho, *p, *m, *nx, *ny, *V, *c;
+  const double *x, *y, *u, *v, *rho, *p, *m, *nx, *ny, *gate_shift, *V, *c, *u_visc, *v_visc;
   const Kind* kind;
   PairArrays(const Particles& ps, const StageFields& sf)
       : x(ps.x.data()), y(ps.y.data()), u(ps.u.data()), v(ps.v.data()), rho(ps.rho.data()), p(ps.p.data()),
-        m(ps.m.data()), nx(ps.nx.data()), ny(ps.ny.data()), V(sf.V.data()), c(sf.c.data()), kind(ps.kind.data()) {}
+        m(ps.m.data()), nx(ps.nx.data()), ny(ps.ny.data()), gate_shift(ps.gate_shift.data()), V(sf.V.data()),
+        c(sf.c.data()), u_visc(sf.wall_u.empty() ? ps.u.data() : sf.wall_u.data()),
+        v_visc(sf.wall_v.empty() ? ps.v.data() : sf.wall_v.data()), kind(ps.kind.data()) {}
 };
 
 // The pair terms of one particle i, the same for every pass. x_ij = (dx, dy) = x_i - x_j, and
@@ -198,7 +201,7 @@ template <class Eval, class Wall, class Density> class PairLoop {
     for (std::size_t k = 0; k < fl.n; ++k) {
       const std::uint32_t j = fl.first[k];
       const double dx = grid_.separation_x(a.x[i] - a.x[j]), dy = a.y[i] - a.y[j], r2 = dx * dx + dy * dy;
-      if (r2 >= support2_ || -(dx * a.nx[i] + dy * a.ny[i]) <= -gate_) continue;
+      if (r2 >= support2_ || -(dx * a.nx[i] + dy * a.ny[i]) <= a.gate_shift[i] - gate_) continue;
       t.template continuity<true>(s, j, dx, dy, r2, t.ev.F(r2), -a.u[j], -a.v[j]);
     }
     out.drho[i] = t.rhoi * s.div + s.diff;
@@ -268,7 +271,7 @@ template <class Eval, class Wall, class Density> class PairLoop {
       const std::uint32_t j = wl.first[k];
       const double dx = grid_.separation_x(a.x[i] - a.x[j]), dy = a.y[i] - a.y[j], r2 = dx * dx + dy * dy;
       if (r2 >= support2_) continue;
-      if (dx * a.nx[j] + dy * a.ny[j] <= -gate_) continue;  // the far side of a plate
+      if (dx * a.nx[j] + dy * a.ny[j] <= a.gate_shift[j] - gate_) continue;  // the far side of a plate
       wall_.contact(a.kind[j], r2, dx, dy, s);
       if constexpr (Wall::in_sums) {
         ++pairs;
@@ -278,10 +281,10 @@ template <class Eval, class Wall, class Density> class PairLoop {
         if (t.alpha > 0.0) sc += t.viscosity(j, dx, dy, r2);
         s.ax += sc * (dx * F);
         s.ay += sc * (dy * F);
-        if (t.nu > 0.0) {  // no-slip: the wall particles are at rest
+        if (t.nu > 0.0) {  // no-slip: the wall particles at rest, or Adami's extrapolated velocity
           const double sv = t.laminar(j, r2, F);
-          s.ax += sv * (t.ui - a.u[j]);
-          s.ay += sv * (t.vi - a.v[j]);
+          s.ax += sv * (t.ui - a.u_visc[j]);
+          s.ay += sv * (t.vi - a.v_visc[j]);
         }
       }
     }

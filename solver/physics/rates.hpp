@@ -26,6 +26,9 @@ struct Rates {
 // Per-stage per-particle quantities, computed once per evaluation, not per pair.
 struct StageFields {
   std::vector<double> V, c;  // volume m/rho, sound speed
+  // A wall particle's velocity in the laminar viscosity's sums, Adami et al. (2012) eq. 23
+  // (walls/adami_dummy_pressure.hpp); empty where the walls' own velocity (zero) is used.
+  std::vector<double> wall_u, wall_v;
 };
 
 }  // namespace nappe

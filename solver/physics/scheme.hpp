@@ -35,7 +35,12 @@ struct SchemeParams {
   double alpha = 0.0;                             // Monaghan artificial viscosity coefficient
   WallParams wall_params;                         // [wall] keys, every default filled in (Case::resolved_wall_params)
   double nu = 0.0;                                // laminar kinematic viscosity (Morris 1997; m^2/s), 0: none
-  double wall_gate = 0.0075;                      // fluid sees a wall particle only if (x_a - x_s).n_s > -gate
+  double wall_gate = 0.0075;  // fluid sees wall particle s only if (x_a - x_s).n_s > gate_shift_s - wall_gate
+  // No-slip by Adami et al. (2012) eqs. 22-23: a dummy particle's velocity in the laminar
+  // viscosity is 2 u_wall - (the fluid's velocity interpolated there), so the velocity vanishes
+  // on the surface between the fluid and the walls, not on the wall particles. Set with the
+  // half-inside layout (discretisation.walls_half_inside), whose wall particles stand inside.
+  bool wall_velocity_extrapolated = false;
   // A driving acceleration along x (m/s^2; physics.body_force_x), in the momentum equation only:
   // in a periodic channel the viscous stress balances it, not the pressure, so the wall
   // pressure (Adami's g term) and the hydrostatic correction leave it out.

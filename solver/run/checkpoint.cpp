@@ -27,13 +27,13 @@ namespace nappe {
 namespace {
 
 constexpr char kMagic[8] = {'N', 'A', 'P', 'P', 'E', 'R', 'S', 'T'};
-constexpr std::uint32_t kFormatVersion = 5;  // 2: the FNV-1a hash of probes.csv; 3: open boundaries (zone,
+constexpr std::uint32_t kFormatVersion = 6;  // 2: the FNV-1a hash of probes.csv; 3: open boundaries (zone,
                                              // ledger, states); 4: the neighbour lists' positions; 5: the
-                                             // steady monitor's readings and stored mass
+                                             // steady monitor's readings and stored mass; 6: gate_shift
 
 // Every field of Particles is saved below, in for_each_field's order (particles/particles.hpp):
 // a new field, or another order, is another format.
-static_assert(kParticleFieldCount == 13, "Particles gained or lost a field: bump kFormatVersion");
+static_assert(kParticleFieldCount == 14, "Particles gained or lost a field: bump kFormatVersion");
 // The counters are saved as one block of seventeen 8-byte fields, no padding (format version 4).
 static_assert(std::is_trivially_copyable_v<RunCounters> && sizeof(RunCounters) == 17 * 8,
               "RunCounters changed: bump kFormatVersion");

@@ -81,7 +81,7 @@ void check_particles(const Checkpoint& ck, const Case& c, const Particles& initi
       refuse(fmt::format("particle {} is not of the kind and mass the case gives it", id));
     const bool finite = std::isfinite(ps.x[i]) && std::isfinite(ps.y[i]) && std::isfinite(ps.u[i]) &&
                         std::isfinite(ps.v[i]) && std::isfinite(ps.p[i]) && std::isfinite(ps.nx[i]) &&
-                        std::isfinite(ps.ny[i]);
+                        std::isfinite(ps.ny[i]) && std::isfinite(ps.gate_shift[i]);
     if (!finite || !(ps.rho[i] > 0) || !std::isfinite(ps.rho[i]) || ps.penetrated[i] > 1)
       refuse(fmt::format("particle {} has a non-finite field or a density <= 0", id));
     if (ps.kind[i] == Kind::fluid) {
@@ -89,7 +89,7 @@ void check_particles(const Checkpoint& ck, const Case& c, const Particles& initi
       if (!scene.in_domain(ps.x[i], ps.y[i]))
         refuse(fmt::format("fluid particle {} at ({:g}, {:g}) m is outside the domain", id, ps.x[i], ps.y[i]));
     } else if (ps.x[i] != initial.x[k] || ps.y[i] != initial.y[k] || ps.nx[i] != initial.nx[k] ||
-               ps.ny[i] != initial.ny[k]) {
+               ps.ny[i] != initial.ny[k] || ps.gate_shift[i] != initial.gate_shift[k]) {
       refuse(fmt::format("wall particle {} is not where the case puts it", id));
     }
   }

@@ -1,6 +1,7 @@
-"""Forges a nappe restart file (run/checkpoint.cpp, format version 5) with a VALID checksum:
+"""Forges a nappe restart file (run/checkpoint.cpp, format version 6) with a VALID checksum:
    forge_restart.py IN OUT WHAT   WHAT: time | negative_step | nan_position | duplicate_id |
-                                        negative_density | outside_domain | moved_wall | list_position |
+                                        negative_density | outside_domain | moved_wall | wall_gate_shift |
+                                        list_position |
                                         snapshot_name | next_id | ledger_in | ledger_lost |
                                         dev_beyond_guard | steady_early | outcome_blew_up |
                                         probe_extra | inlet_rows | inlet_velocity
@@ -11,7 +12,7 @@ import sys
 
 src, dst, what = sys.argv[1], sys.argv[2], sys.argv[3]
 b = bytearray(open(src, "rb").read()[:-8])  # without the old checksum
-assert b[:8] == b"NAPPERST" and struct.unpack_from("<I", b, 8)[0] == 5, "not a version-5 restart file"
+assert b[:8] == b"NAPPERST" and struct.unpack_from("<I", b, 8)[0] == 6, "not a version-6 restart file"
 pos = 12 + 8  # magic, version, fingerprint
 T_AT, STEP_AT = pos, pos + 8
 pos += 8 * 20  # t step next_event lost penetrated max_dev dt_min dt_max pairs evaluations list_builds steps_redone,
@@ -37,7 +38,7 @@ for _ in range(n_boundaries):
     pos += 8 + 8 * states[-1][1]
 field = {}  # name -> (offset of data, count, item size)
 for name, size in [("x", 8), ("y", 8), ("u", 8), ("v", 8), ("rho", 8), ("m", 8), ("p", 8), ("nx", 8), ("ny", 8),
-                   ("kind", 1), ("id", 4), ("penetrated", 1), ("zone", 1), ("list_x", 8), ("list_y", 8)]:
+                   ("gate_shift", 8), ("kind", 1), ("id", 4), ("penetrated", 1), ("zone", 1), ("list_x", 8), ("list_y", 8)]:
     n = struct.unpack_from("<Q", b, pos)[0]
     field[name] = (pos + 8, n, size)
     pos += 8 + n * size
@@ -60,6 +61,8 @@ elif what == "outside_domain":
     put("y", fluid[0], "<d", 1e6)
 elif what == "moved_wall":
     put("x", wall[0], "<d", struct.unpack_from("<d", b, field["x"][0] + wall[0] * 8)[0] + 0.5)
+elif what == "wall_gate_shift":  # a wall particle seen from farther than the case lets it be
+    put("gate_shift", wall[0], "<d", 0.5)
 elif what == "list_position":  # the neighbour lists' position of a fluid particle, far outside
     put("list_x", fluid[0], "<d", 1e30)
 elif what == "snapshot_name":  # same length, another folder

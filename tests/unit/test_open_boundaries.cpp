@@ -87,8 +87,8 @@ TEST(ParticleStore, FieldsInTheRestartFilesOrder) {
     fields.insert(&f);
     EXPECT_EQ(f.size(), 1u) << name;
   });
-  EXPECT_EQ(names, (std::vector<std::string>{"x", "y", "u", "v", "rho", "m", "p", "nx", "ny", "kind", "id",
-                                             "penetrated", "zone"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"x", "y", "u", "v", "rho", "m", "p", "nx", "ny", "gate_shift", "kind",
+                                             "id", "penetrated", "zone"}));
   EXPECT_EQ(fields.size(), names.size());
   for (std::size_t k = 0; k < kStateFields.size(); ++k) EXPECT_EQ(names[k], kStateFields[k].name);
   EXPECT_EQ(ps.x[0], 1);

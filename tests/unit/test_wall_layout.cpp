@@ -88,6 +88,64 @@ TEST(WallLayout, HalfInsideEveryLayerIsHalfASpacingDeeperAndTheFluidCellsEndOnTh
   }
 }
 
+// Walls of thickness t under the water: the tank of tank() with its floor t thick.
+std::string thin_tank(double t) {
+  std::string text = R"(
+name = "thin tank"
+[discretisation]
+dx = 0.05
+walls_half_inside = true
+lattice_origin = [0.025, 0.025]
+[domain]
+box = [-0.3, -0.3, 1.3, 1.0]
+[[solid]]
+polygon = [[-0.2, BED], [1.2, BED], [1.2, 0.8], [1.0, 0.8], [1.0, 0.0], [0.0, 0.0], [0.0, 0.8], [-0.2, 0.8]]
+[[water]]
+rect = [0.0, 0.0, 1.0, 0.5]
+)";
+  for (std::size_t k; (k = text.find("BED")) != std::string::npos;) text.replace(k, 3, std::to_string(-t));
+  return text;
+}
+
+// The floor's particles in the column x = 0.475 that face up (the water's side): their heights
+// and gate shifts.
+struct FloorLayers {
+  std::vector<double> up_y, up_shift;
+};
+FloorLayers floor_layers(const Scene& s) {
+  FloorLayers f;
+  const Particles& ps = s.particles;
+  for (std::size_t i = 0; i < ps.size(); ++i) {
+    if (ps.kind[i] == Kind::fluid || std::abs(ps.x[i] - 0.475) > 1e-9 || ps.ny[i] < 0.5) continue;
+    f.up_y.push_back(std::round(ps.y[i] * 1e6) / 1e6);
+    f.up_shift.push_back(std::round(ps.gate_shift[i] * 1e6) / 1e6);
+  }
+  return f;
+}
+
+TEST(WallLayout, HalfInsideAThinFloorGetsTheWatersLayersToTheKernelsDepthWithTheirDepthsAsGateShifts) {
+  // A floor 2 dx thick holds two rows; the nearest-edge pass gives the upper one to the water's
+  // side and the lower one to the underside. The water's side gets the lower one again and a row
+  // below the floor, each with its depth as its gate shift, so that fluid under the floor would
+  // not see them.
+  const FloorLayers f = floor_layers(scene_of(thin_tank(0.1)));
+  std::vector<std::size_t> order(f.up_y.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return f.up_y[a] > f.up_y[b]; });
+  ASSERT_EQ(order.size(), 3u);
+  EXPECT_DOUBLE_EQ(f.up_y[order[0]], -0.025);
+  EXPECT_DOUBLE_EQ(f.up_shift[order[0]], 0.0);
+  EXPECT_DOUBLE_EQ(f.up_y[order[1]], -0.075);
+  EXPECT_DOUBLE_EQ(f.up_shift[order[1]], 0.075);
+  EXPECT_DOUBLE_EQ(f.up_y[order[2]], -0.125);
+  EXPECT_DOUBLE_EQ(f.up_shift[order[2]], 0.125);
+  // A floor deeper than the layers reach (4 dx; they reach 3 dx): the nearest-edge pass serves the
+  // water alone.
+  const FloorLayers thick = floor_layers(scene_of(thin_tank(0.2)));
+  EXPECT_EQ(thick.up_y.size(), 3u);
+  for (double g : thick.up_shift) EXPECT_EQ(g, 0.0);
+}
+
 TEST(WallLayout, HalfInsideRefusesAWallWhoseDensityEvolves) {
   try {
     scene_of(tank("walls_half_inside = true\nlattice_origin = [0.025, 0.025]\n[scheme]\nwall = \"dynamic\"\n"));
