@@ -23,10 +23,21 @@ namespace nappe {
 
 namespace {
 
+// The buffer as the particles fill it. Its rect is drawn on the lattice's lines (x1 and y0 on
+// lattice_origin + k dx); in the half-inside layout the particles stand dx/2 off those lines
+// (Case::particle_origin), so its columns stand at x1 + dx/2 - k dx and its rows at
+// y0 + dx/2 + (k - 1) dx: the rect is the particles' one shifted by (+dx/2, -dx/2) in x and y0,
+// the first column of the domain at x1 + dx/2 and the buffer's cells tiling [x0, x1] x [y0, ...).
+Rect buffer_rect(const Rect& drawn, const Case& c) {
+  if (!c.walls_half_inside) return drawn;
+  const double s = 0.5 * c.dx;
+  return {drawn.x0 + s, drawn.y0 - s, drawn.x1 + s, drawn.y1};
+}
+
 class Inlet final : public OpenBoundary {
  public:
   Inlet(const TypedTable& spec, const Case& c, std::uint8_t zone)
-      : OpenBoundary(spec, zone), r_(rect_of(spec)), dx_(c.dx), by_level_(spec.get_str("mode") == "level"),
+      : OpenBoundary(spec, zone), r_(buffer_rect(rect_of(spec), c)), dx_(c.dx), by_level_(spec.get_str("mode") == "level"),
         q_(spec.get("q")), cols_(std::max(1L, std::lround((r_.x1 - r_.x0) / c.dx))),
         max_rows_(std::max(1L, static_cast<long>(std::floor((r_.y1 - r_.y0) / c.dx - 0.5 + 1e-9)))) {
     const std::string mode = spec.get_str("mode");

@@ -101,7 +101,7 @@ void check_one(const Case& c, std::size_t k, const BoundaryType& type, const Rec
 }  // namespace
 
 // An inlet's buffer as the fluid meets it (boundaries/inlet.cpp, docs/open_boundaries.md): its
-// inlet line x1 and bed y0 on the particle lattice (else its columns and rows stand off the
+// inlet line x1 and bed y0 on the lattice's lines (else its columns and rows stand off the
 // fluid's, a gap or an overlap at the line), a solid under its bed (its particles stand on it),
 // and `q` only in discharge mode (in level mode the velocity follows the fluid).
 void check_inlet(const Case& c, std::size_t k, const Rect& r) {
@@ -115,7 +115,7 @@ void check_inlet(const Case& c, std::size_t k, const Rect& r) {
   };
   if (!on_lattice(r.x1, c.lattice_origin[0]) || !on_lattice(r.y0, c.lattice_origin[1]))
     fail("rect",
-         fmt::format("its inlet line x1 = {} m and bed y0 = {} m must lie on the particle lattice (multiples of "
+         fmt::format("its inlet line x1 = {} m and bed y0 = {} m must lie on the lattice (multiples of "
                      "dx = {} m from discretisation.lattice_origin = [{}, {}])",
                      r.x1, r.y0, c.dx, c.lattice_origin[0], c.lattice_origin[1]));
   for (double x = r.x0 + 0.25 * c.dx; x < r.x1; x += 0.5 * c.dx) {

@@ -67,7 +67,7 @@ bool faces_away(const NormalsAt& at, const std::unordered_map<long long, char>& 
 // as gate_shift, so that only fluid in front of that edge sees it.
 void add_thin_solid_sides(const Case& c, const Scene& s, std::size_t solid, double depth, NormalsAt& at,
                           const std::unordered_map<long long, char>& opposite, std::vector<WallPoint>& out) {
-  const double dx = c.dx, ox = c.lattice_origin[0], oy = c.lattice_origin[1], reach = s.support + dx;
+  const double dx = c.dx, ox = c.particle_origin()[0], oy = c.particle_origin()[1], reach = s.support + dx;
   const Polygon& poly = s.solids[solid];
   const std::size_t m = poly.v.size();
   for (std::size_t e = 0; e < m; ++e) {
@@ -97,7 +97,7 @@ void add_thin_solid_sides(const Case& c, const Scene& s, std::size_t solid, doub
 }  // namespace
 
 void add_walls_half_inside(const Case& c, Scene& s, std::unordered_map<long long, char>& used) {
-  const double dx = c.dx, ox = c.lattice_origin[0], oy = c.lattice_origin[1];
+  const double dx = c.dx, ox = c.particle_origin()[0], oy = c.particle_origin()[1];
   const double reach = s.support + dx;
   const double depth = (s.dummy_layers + 1) * dx;
   struct Point {

@@ -60,14 +60,15 @@ void read_discretisation(Reader& r, const toml::table& root, Case& c) {
            "moves at most min(skin, h/2)/4 per step (a bound on the step beside the CFL's)");
   std::vector<double> origin{c.lattice_origin[0], c.lattice_origin[1]};
   r.number_list(di, "discretisation.", "lattice_origin", origin, 2, "m", "[x, y]",
-                "a point of the particle lattice (fluid and dummy layers lie on it)");
+                "the lattice's origin: a particle's position (fluid and dummy layers lie on the lattice); with "
+                "walls_half_inside a corner of the particles' cells (the particles half a spacing off it)");
   c.lattice_origin = {origin[0], origin[1]};
   r.boolean(di, "discretisation.", "walls_half_inside", c.walls_half_inside,
             "wall layers dx/2, 3dx/2, ... inside the surface and the fluid dx/2 off it (Adami et al. 2012), so that "
             "the fluid's cells end on the drawn surface; each face of a solid thinner than the layers gets them to the "
-            "kernel's depth, and viscous walls take Adami's extrapolated velocity; needs a lattice_origin whose "
-            "lattice lines run dx/2 off the surfaces; false: the interface layer on the surface, the fluid dx off it "
-            "(the paper's)");
+            "kernel's depth, and viscous walls take Adami's extrapolated velocity; the particles stand dx/2 off the "
+            "lattice's lines (surfaces and an inlet's x1 and y0 drawn on lattice_origin + k dx); false: the "
+            "interface layer on the surface, the fluid dx off it (the paper's)");
   r.reject_unknown(di, "discretisation.", r.allowed_under("discretisation."));
   // A kernel reaching less than 1.5 dx sees no lattice neighbour (and would make the
   // neighbour grid's cells tiny, the grid huge).

@@ -104,6 +104,9 @@ struct Case {
   double dx = 0.01;
   KernelKind kernel{};     // the first of KernelShapes
   double h_over_dx = 0.0;  // 0: the kernel's default
+  // The lattice's origin: a particle's position in the paper's layout; with walls_half_inside a
+  // corner of the particles' cells, the particles half a spacing off it (particle_origin()), so
+  // that a case drawn on lattice_origin + k dx suits either layout unchanged.
   std::array<double, 2> lattice_origin{0.0, 0.0};
   bool walls_half_inside = false;  // wall layers at dx/2, 3dx/2, ... inside the surface (Adami 2012), not on it
   bool kernel_table = true;
@@ -142,6 +145,11 @@ struct Case {
   double effective_cfl() const;
   double effective_alpha() const;
   double water_height() const;              // H: top of water minus lowest water point
+  // A point of the particle lattice: lattice_origin, shifted by (dx/2, dx/2) with walls_half_inside.
+  std::array<double, 2> particle_origin() const {
+    if (!walls_half_inside) return lattice_origin;
+    return {lattice_origin[0] + 0.5 * dx, lattice_origin[1] + 0.5 * dx};
+  }
   double effective_u_max() const;           // sqrt(2 g H) unless set
   double effective_c0() const;              // c0_factor * u_max unless set
   WallParams resolved_wall_params() const;  // wall_params with each model's "0: ..." defaults resolved

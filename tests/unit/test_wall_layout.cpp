@@ -65,7 +65,7 @@ TEST(WallLayout, OnTheSurfaceTheInterfaceLayerIsOnTheFloorAndTheFluidDxAboveIt) 
 }
 
 TEST(WallLayout, HalfInsideEveryLayerIsHalfASpacingDeeperAndTheFluidCellsEndOnTheFloor) {
-  const Scene s = scene_of(tank("walls_half_inside = true\nlattice_origin = [0.025, 0.025]\n"));
+  const Scene s = scene_of(tank("walls_half_inside = true\n"));
   EXPECT_EQ(rows(s, Kind::wall_interface), (std::vector<double>{-0.025}));
   EXPECT_EQ(rows(s, Kind::wall_dummy), (std::vector<double>{-0.125, -0.075}));
   const std::vector<double> fluid = rows(s, Kind::fluid);
@@ -95,7 +95,6 @@ name = "thin tank"
 [discretisation]
 dx = 0.05
 walls_half_inside = true
-lattice_origin = [0.025, 0.025]
 [domain]
 box = [-0.3, -0.3, 1.3, 1.0]
 [[solid]]
@@ -148,7 +147,7 @@ TEST(WallLayout, HalfInsideAThinFloorGetsTheWatersLayersToTheKernelsDepthWithThe
 
 TEST(WallLayout, HalfInsideRefusesAWallWhoseDensityEvolves) {
   try {
-    scene_of(tank("walls_half_inside = true\nlattice_origin = [0.025, 0.025]\n[scheme]\nwall = \"dynamic\"\n"));
+    scene_of(tank("walls_half_inside = true\n[scheme]\nwall = \"dynamic\"\n"));
     FAIL() << "accepted";
   } catch (const CaseError& e) {
     EXPECT_NE(std::string(e.what()).find("discretisation.walls_half_inside"), std::string::npos) << e.what();
