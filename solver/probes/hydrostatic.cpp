@@ -29,7 +29,9 @@ class Hydrostatic final : public Probe {
     m["near_wall_pressure_rms"] = e.near_wall;
     m["max_speed"] = max_speed_;
     m["max_speed_limit"] = 0.01 * std::sqrt(ctx.c.gravity * ctx.c.water_height());
-    // First fluid row: particles within 1.5 dx of the floor (the bottom of the lowest water region).
+    // First fluid row: particles within half a spacing of where the lattice puts it above the floor
+    // (the bottom of the lowest water region): dx in the paper's layout, dx/2 with walls_half_inside.
+    const double window = (ctx.c.walls_half_inside ? 1.0 : 1.5) * ctx.c.dx;
     double floor_y = INFINITY;
     for (const auto& w : ctx.c.water) {
       double x0, y0, x1, y1;
@@ -39,7 +41,7 @@ class Hydrostatic final : public Probe {
     double gap = 0;
     long n = 0;
     for (std::size_t i = 0; i < ctx.ps.size(); ++i)
-      if (ctx.ps.kind[i] == Kind::fluid && ctx.ps.y[i] - floor_y < 1.5 * ctx.c.dx) {
+      if (ctx.ps.kind[i] == Kind::fluid && ctx.ps.y[i] - floor_y < window) {
         gap += ctx.ps.y[i] - floor_y;
         ++n;
       }
