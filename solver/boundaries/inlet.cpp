@@ -37,8 +37,9 @@ Rect buffer_rect(const Rect& drawn, const Case& c) {
 class Inlet final : public OpenBoundary {
  public:
   Inlet(const TypedTable& spec, const Case& c, std::uint8_t zone)
-      : OpenBoundary(spec, zone), r_(buffer_rect(rect_of(spec), c)), dx_(c.dx), by_level_(spec.get_str("mode") == "level"),
-        q_(spec.get("q")), cols_(std::max(1L, std::lround((r_.x1 - r_.x0) / c.dx))),
+      : OpenBoundary(spec, zone), r_(buffer_rect(rect_of(spec), c)), dx_(c.dx),
+        by_level_(spec.get_str("mode") == "level"), q_(spec.get("q")),
+        cols_(std::max(1L, std::lround((r_.x1 - r_.x0) / c.dx))),
         max_rows_(std::max(1L, static_cast<long>(std::floor((r_.y1 - r_.y0) / c.dx - 0.5 + 1e-9)))) {
     const std::string mode = spec.get_str("mode");
     const auto fail = [&](const std::string& key, const std::string& what) {

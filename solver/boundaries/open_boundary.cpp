@@ -114,10 +114,9 @@ void check_inlet(const Case& c, std::size_t k, const Rect& r) {
     return std::abs(n - std::round(n)) <= 1e-6 * std::max(1.0, std::abs(n));
   };
   if (!on_lattice(r.x1, c.lattice_origin[0]) || !on_lattice(r.y0, c.lattice_origin[1]))
-    fail("rect",
-         fmt::format("its inlet line x1 = {} m and bed y0 = {} m must lie on the lattice (multiples of "
-                     "dx = {} m from discretisation.lattice_origin = [{}, {}])",
-                     r.x1, r.y0, c.dx, c.lattice_origin[0], c.lattice_origin[1]));
+    fail("rect", fmt::format("its inlet line x1 = {} m and bed y0 = {} m must lie on the lattice (multiples of "
+                             "dx = {} m from discretisation.lattice_origin = [{}, {}])",
+                             r.x1, r.y0, c.dx, c.lattice_origin[0], c.lattice_origin[1]));
   for (double x = r.x0 + 0.25 * c.dx; x < r.x1; x += 0.5 * c.dx) {
     bool bed = false;
     for (const auto& s : c.solids) bed = bed || s.shape.contains(x, r.y0 - 0.25 * c.dx);

@@ -144,7 +144,7 @@ struct Case {
   double h() const;
   double effective_cfl() const;
   double effective_alpha() const;
-  double water_height() const;              // H: top of water minus lowest water point
+  double water_height() const;  // H: top of water minus lowest water point
   // A point of the particle lattice: lattice_origin, shifted by (dx/2, dx/2) with walls_half_inside.
   std::array<double, 2> particle_origin() const {
     if (!walls_half_inside) return lattice_origin;
