@@ -67,7 +67,8 @@ bool faces_away(const NormalsAt& at, const std::unordered_map<long long, char>& 
 // as gate_shift, so that only fluid in front of that edge sees it.
 void add_thin_solid_sides(const Case& c, const Scene& s, std::size_t solid, double depth, NormalsAt& at,
                           const std::unordered_map<long long, char>& opposite, std::vector<WallPoint>& out) {
-  const double dx = c.dx, ox = c.particle_origin()[0], oy = c.particle_origin()[1], reach = s.support + dx;
+  const auto [ox, oy] = c.particle_origin();
+  const double dx = c.dx, reach = s.support + dx;
   const Polygon& poly = s.solids[solid];
   const std::size_t m = poly.v.size();
   for (std::size_t e = 0; e < m; ++e) {
@@ -84,9 +85,8 @@ void add_thin_solid_sides(const Case& c, const Scene& s, std::size_t solid, doub
       if (faces(at, key, n)) return;
       if (poly.contains(x, y)) {
         if (!faces_away(at, opposite, key, n)) return;  // a corner's points serve both its edges
-      } else {
-        for (const Polygon& other : s.solids)
-          if (other.contains(x, y)) return;  // another solid's points
+      } else if (s.penetrated(x, y)) {
+        return;  // another solid's points
       }
       at[key].push_back(n);
       out.push_back({d < dx ? Kind::wall_interface : Kind::wall_dummy, x, y, n[0], n[1], d});
@@ -97,7 +97,8 @@ void add_thin_solid_sides(const Case& c, const Scene& s, std::size_t solid, doub
 }  // namespace
 
 void add_walls_half_inside(const Case& c, Scene& s, std::unordered_map<long long, char>& used) {
-  const double dx = c.dx, ox = c.particle_origin()[0], oy = c.particle_origin()[1];
+  const auto [ox, oy] = c.particle_origin();
+  const double dx = c.dx;
   const double reach = s.support + dx;
   const double depth = (s.dummy_layers + 1) * dx;
   struct Point {

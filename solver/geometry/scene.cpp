@@ -214,7 +214,8 @@ void map_cells(const Case& c, const TaitEOS& eos, Scene& s) {
                               0.5 * (ps.u[i] * ps.u[i] + ps.v[i] * ps.v[i]) / c.gravity);
   s.reach_ceiling = c.gravity > 0 ? std::max(top, head + s.support + c.dx) : kInf;
   const double box[4] = {s.domain[0], s.domain[1], s.domain[2], s.domain[3]};
-  s.cells = CellMap(s.solids, box, c.dx, c.particle_origin()[0], c.particle_origin()[1], ps.x, ps.y, s.reach_ceiling);
+  const auto [ox, oy] = c.particle_origin();
+  s.cells = CellMap(s.solids, box, c.dx, ox, oy, ps.x, ps.y, s.reach_ceiling);
 }
 
 // Walls: the interface layer, then dummy layers on the lattice as deep as the kernel reaches
@@ -230,7 +231,8 @@ void add_walls(const Case& c, const TaitEOS& eos, Scene& s, std::unordered_map<l
                     "density does not (hybrid, dummy, penetration, lennard_jones) or set it false",
                     c.source_path, c.wall->name));
   if (s.solids.empty()) return;
-  const double dx = c.dx, ox = c.particle_origin()[0], oy = c.particle_origin()[1];
+  const auto [ox, oy] = c.particle_origin();
+  const double dx = c.dx;
   const double reach = s.support + dx;
   s.dummy_layers = !c.wall->dummy_layers ? 0 : static_cast<int>(std::ceil((s.support - dx) / dx - 1e-9));
   if (c.walls_half_inside) return add_walls_half_inside(c, s, used);
@@ -286,7 +288,8 @@ std::array<double, 4> bounding_domain(const Case& c, const Scene& s) {
 std::vector<std::array<double, 2>> water_lattice_points(const Case& c, const Scene& s, std::size_t r,
                                                         std::unordered_map<long long, char>& used) {
   const WaterRegion& w = c.water[r];
-  const double dx = c.dx, ox = c.particle_origin()[0], oy = c.particle_origin()[1];
+  const auto [ox, oy] = c.particle_origin();
+  const double dx = c.dx;
   const std::string key = fmt::format("water[{}] '{}'", r, w.name);
   const auto fail = [&](const std::string& what) {
     throw CaseError(fmt::format("{}: {}: {}", c.source_path, key, what));

@@ -39,7 +39,8 @@ struct SchemeParams {
   // No-slip by Adami et al. (2012) eqs. 22-23: a dummy particle's velocity in the laminar
   // viscosity is 2 u_wall - (the fluid's velocity interpolated there), so the velocity vanishes
   // on the surface between the fluid and the walls, not on the wall particles. Set with the
-  // half-inside layout (discretisation.walls_half_inside), whose wall particles stand inside.
+  // half-inside layout (discretisation.walls_half_inside), whose wall particles stand inside,
+  // when the laminar viscosity is on (nothing else reads the extrapolated velocity).
   bool wall_velocity_extrapolated = false;
   // A driving acceleration along x (m/s^2; physics.body_force_x), in the momentum equation only:
   // in a periodic channel the viscous stress balances it, not the pressure, so the wall

@@ -45,7 +45,7 @@ SchemeParams scheme_params(const Case& c, const TaitEOS& eos) {
   sp.nu = c.nu;
   sp.wall_params = c.resolved_wall_params();  // each wall's policy reads its own (walls/*_wall.cpp)
   sp.wall_gate = 0.75 * c.dx;
-  sp.wall_velocity_extrapolated = c.walls_half_inside;
+  sp.wall_velocity_extrapolated = c.walls_half_inside && c.nu > 0;  // read only by the laminar viscosity
   return sp;
 }
 

@@ -37,9 +37,9 @@ void adami_wall_pressure(Particles& ps, const NeighbourGrid& grid, const K& kern
   const double* V = sf.V.data();
   const Kind* kind = ps.kind.data();
   const bool extrapolate = sp.wall_velocity_extrapolated;
-  if (extrapolate) {
-    sf.wall_u.assign(ps.size(), 0.0);
-    sf.wall_v.assign(ps.size(), 0.0);
+  if (extrapolate) {  // every wall particle's entry is written below; the fluid's are not read
+    sf.wall_u.resize(ps.size());
+    sf.wall_v.resize(ps.size());
   } else {
     sf.wall_u.clear();
     sf.wall_v.clear();
@@ -67,9 +67,9 @@ void adami_wall_pressure(Particles& ps, const NeighbourGrid& grid, const K& kern
     const double ps_ = den > 0.0 ? std::max(num / den, p_floor) : 0.0;
     ps.p[s] = ps_;
     ps.rho[s] = den > 0.0 ? eos.tait_density(ps_) : eos.rho0;
-    if (extrapolate && den > 0.0) {
-      sf.wall_u[s] = -num_u / den;
-      sf.wall_v[s] = -num_v / den;
+    if (extrapolate) {
+      sf.wall_u[s] = den > 0.0 ? -num_u / den : 0.0;
+      sf.wall_v[s] = den > 0.0 ? -num_v / den : 0.0;
     }
   });
 }

@@ -19,8 +19,10 @@ namespace {
 
 using namespace nappe;
 
-// A tank 1 m wide with walls 0.2 m thick, water 0.5 m deep, dx = 0.05.
-std::string tank(const std::string& extra) {
+// A tank 1 m wide with side walls 0.2 m thick and its floor `floor` thick (m), water 0.5 m deep,
+// dx = 0.05; `extra` goes into [discretisation].
+std::string tank(const std::string& extra, double floor = 0.2) {
+  const std::string bed = std::to_string(-floor);
   return R"(
 name = "tank"
 [discretisation]
@@ -30,7 +32,8 @@ dx = 0.05
 [domain]
 box = [-0.3, -0.3, 1.3, 1.0]
 [[solid]]
-polygon = [[-0.2, -0.2], [1.2, -0.2], [1.2, 0.8], [1.0, 0.8], [1.0, 0.0], [0.0, 0.0], [0.0, 0.8], [-0.2, 0.8]]
+polygon = [[-0.2, )" +
+         bed + "], [1.2, " + bed + R"(], [1.2, 0.8], [1.0, 0.8], [1.0, 0.0], [0.0, 0.0], [0.0, 0.8], [-0.2, 0.8]]
 [[water]]
 rect = [0.0, 0.0, 1.0, 0.5]
 )";
@@ -88,24 +91,6 @@ TEST(WallLayout, HalfInsideEveryLayerIsHalfASpacingDeeperAndTheFluidCellsEndOnTh
   }
 }
 
-// Walls of thickness t under the water: the tank of tank() with its floor t thick.
-std::string thin_tank(double t) {
-  std::string text = R"(
-name = "thin tank"
-[discretisation]
-dx = 0.05
-walls_half_inside = true
-[domain]
-box = [-0.3, -0.3, 1.3, 1.0]
-[[solid]]
-polygon = [[-0.2, BED], [1.2, BED], [1.2, 0.8], [1.0, 0.8], [1.0, 0.0], [0.0, 0.0], [0.0, 0.8], [-0.2, 0.8]]
-[[water]]
-rect = [0.0, 0.0, 1.0, 0.5]
-)";
-  for (std::size_t k; (k = text.find("BED")) != std::string::npos;) text.replace(k, 3, std::to_string(-t));
-  return text;
-}
-
 // The floor's particles in the column x = 0.475 that face up (the water's side): their heights
 // and gate shifts.
 struct FloorLayers {
@@ -127,7 +112,7 @@ TEST(WallLayout, HalfInsideAThinFloorGetsTheWatersLayersToTheKernelsDepthWithThe
   // side and the lower one to the underside. The water's side gets the lower one again and a row
   // below the floor, each with its depth as its gate shift, so that fluid under the floor would
   // not see them.
-  const FloorLayers f = floor_layers(scene_of(thin_tank(0.1)));
+  const FloorLayers f = floor_layers(scene_of(tank("walls_half_inside = true\n", 0.1)));
   std::vector<std::size_t> order(f.up_y.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return f.up_y[a] > f.up_y[b]; });
@@ -140,7 +125,7 @@ TEST(WallLayout, HalfInsideAThinFloorGetsTheWatersLayersToTheKernelsDepthWithThe
   EXPECT_DOUBLE_EQ(f.up_shift[order[2]], 0.125);
   // A floor deeper than the layers reach (4 dx; they reach 3 dx): the nearest-edge pass serves the
   // water alone.
-  const FloorLayers thick = floor_layers(scene_of(thin_tank(0.2)));
+  const FloorLayers thick = floor_layers(scene_of(tank("walls_half_inside = true\n", 0.2)));
   EXPECT_EQ(thick.up_y.size(), 3u);
   for (double g : thick.up_shift) EXPECT_EQ(g, 0.0);
 }
